@@ -4,7 +4,9 @@
 
 #include <moreau/core/absent.hpp>
 #include <moreau/core/config.hpp>
+#include <moreau/core/cone.hpp>
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
+#include <moreau/core/random.hpp>
 #include <moreau/core/type_list.hpp>
 #include <moreau/core/version.hpp>

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// The assembled local problem of one step, matrix-free (LMGC90 "Exchange_Local_Global"):
+// body velocity accumulators v = v_free + M⁻¹ Σ_α H_α p_α, so the local velocity of contact
+// α is u_α = H_αᵀ v = W_αα p_α + Σ_{β≠α} W_αβ p_β + H_αᵀ v_free, without storing any W_αβ.
+// The kernels below are the only places that know H_α (contact_record.hpp derives it).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <span>
+
+#include <moreau/contact/contact_record.hpp>
+#include <moreau/core/absent.hpp>
+#include <moreau/core/config.hpp>
+#include <moreau/core/math.hpp>
+
+namespace moreau::contact {
+
+namespace detail {
+struct spin_span_tag {};
+}
+
+template <class Record> struct record_scalar;
+template <std::floating_point T, int D, bool R> struct record_scalar<contact_record<T, D, R>> {
+  using type = T;
+};
+
+/// View of one step's problem. `velocity` and `spin` hold one extra, static slot at the end
+/// that stands for every wall: its inverse mass is 0, so it never changes.
+template <class Record> struct contact_problem {
+  using record_type = Record;
+  using scalar = typename record_scalar<Record>::type;
+  using impulse_type = typename Record::impulse_type;
+  static constexpr bool has_tangent = Record::has_tangent;
+  static constexpr bool has_spin = Record::has_levers;
+
+  std::span<Record> contacts;
+  std::span<const impulse_type> free_velocity;  ///< q_α = H_αᵀ v_free + (bias, 0, 0) [m/s]
+  std::span<vec3<scalar>> velocity;             ///< accumulators, N + 1 entries [m/s]
+  MOREAU_NO_UNIQUE_ADDRESS present_if<has_spin, std::span<vec3<scalar>>, detail::spin_span_tag> spin;
+
+  [[nodiscard]] std::size_t size() const noexcept { return contacts.size(); }
+
+  /// u_α = H_αᵀ v from the accumulators (the bias is not included).
+  [[nodiscard]] MOREAU_FORCE_INLINE impulse_type local_velocity(const Record& c) const noexcept {
+    const vec3<scalar> dv = velocity[c.a] - velocity[c.b];
+    if constexpr (has_tangent) {
+      if constexpr (has_spin) {
+        const vec3<scalar> w = c.levers.lever_a * spin[c.a] + c.levers.lever_b * spin[c.b];
+        return {dv.dot(c.normal), dv.dot(c.tangent.t) - w.dot(c.tangent.s), dv.dot(c.tangent.s) + w.dot(c.tangent.t)};
+      } else {
+        return {dv.dot(c.normal), dv.dot(c.tangent.t), dv.dot(c.tangent.s)};
+      }
+    } else {
+      return dv.dot(c.normal);
+    }
+  }
+
+  /// v += M⁻¹ H_α Δp for both bodies of the contact.
+  MOREAU_FORCE_INLINE void apply_impulse(const Record& c, const impulse_type& dp) const noexcept {
+    if constexpr (has_tangent) {
+      const vec3<scalar> P = dp[0] * c.normal + dp[1] * c.tangent.t + dp[2] * c.tangent.s;
+      velocity[c.a] += c.inverse_mass_a * P;
+      velocity[c.b] -= c.inverse_mass_b * P;
+      if constexpr (has_spin) {
+        const vec3<scalar> nxP = dp[1] * c.tangent.s - dp[2] * c.tangent.t;
+        spin[c.a] -= c.levers.spin_a * nxP;
+        spin[c.b] -= c.levers.spin_b * nxP;
+      }
+    } else {
+      velocity[c.a] += (c.inverse_mass_a * dp) * c.normal;
+      velocity[c.b] -= (c.inverse_mass_b * dp) * c.normal;
+    }
+  }
+};
+
+/// W_αα r for the diagonal sphere operator.
+template <std::floating_point T, int D, bool R>
+[[nodiscard]] MOREAU_FORCE_INLINE typename contact_record<T, D, R>::impulse_type delassus_times(
+    const contact_record<T, D, R>& c, const typename contact_record<T, D, R>::impulse_type& r) noexcept {
+  if constexpr (D == 3) {
+    const T wt = T(1) / c.tangent.inverse_w_t;
+    return {r[0] / c.inverse_w_n, wt * r[1], wt * r[2]};
+  } else {
+    return r / c.inverse_w_n;
+  }
+}
+
+/// Exact solution of the single-contact problem with the others frozen (MODEL.md §4.3),
+/// for diagonal isotropic W_αα = diag(w_n, w_t, w_t). `u` is the current local velocity
+/// (accumulators, no bias); b = u + bias − W p_old, so
+///   p_n = max(0, p_n,old − (u_n + bias)/w_n),  p_T = p_T,old − u_T/w_t, then
+///   if ‖p_T‖ > μ p_n: p_T ← μ p_n p_T/‖p_T‖ (sliding).
+/// The normal part does not depend on p_T (no coupling), so the radial projection is exact.
+template <std::floating_point T, int D, bool R>
+[[nodiscard]] MOREAU_FORCE_INLINE typename contact_record<T, D, R>::impulse_type local_solution(
+    const contact_record<T, D, R>& c, const typename contact_record<T, D, R>::impulse_type& u) noexcept {
+  if constexpr (D == 3) {
+    const T pn = std::max(T(0), c.impulse[0] - (u[0] + c.bias) * c.inverse_w_n);
+    T pt = c.impulse[1] - u[1] * c.tangent.inverse_w_t;
+    T ps = c.impulse[2] - u[2] * c.tangent.inverse_w_t;
+    const T limit = c.tangent.friction * pn;
+    const T norm2 = pt * pt + ps * ps;
+    if (norm2 > limit * limit) {
+      const T scale = norm2 > T(0) ? limit / std::sqrt(norm2) : T(0);
+      pt *= scale;
+      ps *= scale;
+    }
+    return {pn, pt, ps};
+  } else {
+    return std::max(T(0), c.impulse - (u + c.bias) * c.inverse_w_n);
+  }
+}
+
+}  // namespace moreau::contact

@@ -1,0 +1,7 @@
+// SPDX-License-Identifier: MIT
+// Contact detection: broad phase and narrow-phase kernels.
+#pragma once
+
+#include <moreau/contact/detection/concepts.hpp>
+#include <moreau/contact/detection/sphere_contacts.hpp>
+#include <moreau/contact/detection/uniform_grid.hpp>

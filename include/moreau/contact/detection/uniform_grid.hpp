@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+// Broad phase on a uniform cell grid, stored as a hash table of cells so the domain is
+// unbounded (a spreading jet) and memory stays O(N).
+//
+// Design: cell size c = 2 r_max + alert, so two bodies that may touch lie in the same or in
+// adjacent cells. Each step: cell of every centre → bucket (hash of the 3 integer cell
+// coordinates, table of 2^k ≥ 2N buckets) → counting sort of bodies by bucket (O(N), arrays
+// reused, no allocation once warmed up). A query visits the 27 neighbour cells of body i,
+// skips buckets already visited (two cells may share a bucket), and reports j > i. Hash
+// collisions only add candidates, never lose one.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <moreau/contact/detection/concepts.hpp>
+#include <moreau/core/math.hpp>
+
+namespace moreau::contact {
+
+class uniform_grid {
+ public:
+  struct parameters {
+    double cell_size_factor = 1.0;  ///< cell edge in units of 2 r_max + alert, ≥ 1; larger = fewer cells, more candidates [-]
+  };
+
+  uniform_grid() = default;
+  explicit uniform_grid(parameters p) : params_(p) {}
+
+  template <std::floating_point T>
+  void rebuild(std::span<const vec3<T>> centres, std::span<const T> radii, T alert) {
+    const std::size_t n = centres.size();
+    T r_max = T(0);
+    for (const T r : radii) r_max = std::max(r_max, r);
+    cell_size_ = double(2 * r_max + alert) * std::max(1.0, params_.cell_size_factor);
+    if (!(cell_size_ > 0.0)) cell_size_ = 1.0;
+    const double inv_cell = 1.0 / cell_size_;
+
+    const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(2 * n, 16));
+    mask_ = buckets - 1;
+    bucket_start_.assign(buckets + 1, 0);
+    cell_.resize(n);
+    bucket_of_.resize(n);
+    sorted_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::array<std::int64_t, 3> c{cell_coordinate(double(centres[i].x()) * inv_cell),
+                                          cell_coordinate(double(centres[i].y()) * inv_cell),
+                                          cell_coordinate(double(centres[i].z()) * inv_cell)};
+      cell_[i] = c;
+      bucket_of_[i] = bucket(c);
+      ++bucket_start_[bucket_of_[i] + 1];
+    }
+    for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
+    fill_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted_[fill_[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  /// fn(i, j) for every candidate pair, i < j; each pair once.
+  template <class Fn> void for_each_candidate_pair(Fn&& fn) const {
+    const std::size_t n = cell_.size();
+    std::array<std::uint32_t, 27> visited{};
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& c = cell_[i];
+      int visited_count = 0;
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            const std::uint32_t b = bucket({c[0] + dx, c[1] + dy, c[2] + dz});
+            if (std::find(visited.begin(), visited.begin() + visited_count, b) != visited.begin() + visited_count)
+              continue;
+            visited[static_cast<std::size_t>(visited_count++)] = b;
+            for (std::uint32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
+              const std::uint32_t j = sorted_[k];
+              if (j > i) fn(static_cast<std::uint32_t>(i), j);
+            }
+          }
+    }
+  }
+
+  [[nodiscard]] double cell_size() const noexcept { return cell_size_; }
+
+ private:
+  static std::int64_t cell_coordinate(double x) noexcept {
+    // Clamp so that a far-away body cannot overflow the integer cell index.
+    return static_cast<std::int64_t>(std::floor(std::clamp(x, -4.0e15, 4.0e15)));
+  }
+  [[nodiscard]] std::uint32_t bucket(const std::array<std::int64_t, 3>& c) const noexcept {
+    std::uint64_t h = static_cast<std::uint64_t>(c[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(c[1]) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(c[2]) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    h ^= h >> 29;
+    return static_cast<std::uint32_t>(h & mask_);
+  }
+
+  parameters params_{};
+  double cell_size_ = 1.0;
+  std::uint64_t mask_ = 0;
+  std::vector<std::array<std::int64_t, 3>> cell_;
+  std::vector<std::uint32_t> bucket_of_;
+  std::vector<std::uint32_t> bucket_start_;
+  std::vector<std::uint32_t> fill_;
+  std::vector<std::uint32_t> sorted_;
+};
+
+static_assert(BroadPhase<uniform_grid>);
+
+}  // namespace moreau::contact

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// Moreau–Jean θ-method (MODEL.md §4.1, eq. MJ; Jean 1999):
+//   q_m     = q_i + (1−θ) Δt v_i                     detection configuration ("Coorm")
+//   M(v_{i+1} − v_i) = Δt F_ext + H p                 velocity level, impulses p
+//   q_{i+1} = q_i + Δt[(1−θ) v_i + θ v_{i+1}] = q_m + θ Δt v_{i+1}
+// Orientations: R_{i+1} = exp(Δt ω_{i+θ}) R_i with ω_{i+θ} = (1−θ)ω_i + θ ω_{i+1}, renormalised.
+// θ = 1/2 integrates a constant force exactly (free fall) and is LMGC90's usual choice.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include <moreau/core/error.hpp>
+#include <moreau/core/math.hpp>
+#include <moreau/integrators/concepts.hpp>
+
+namespace moreau::integrators {
+
+struct moreau_jean {
+  static constexpr integrator_category category = integrator_category::event_capturing;
+
+  struct parameters {
+    double theta = 0.5;  ///< θ ∈ [0.5, 1]: 0.5 is second-order in smooth phases, 1 is most dissipative [-]
+    /// Step guard: max ‖v‖Δt over the bodies must stay ≤ this fraction of the smallest radius,
+    /// otherwise step() refuses with moreau::error; larger allows tunnelling risk [-]
+    double max_displacement_ratio = 0.5;
+  };
+
+  static void validate(const parameters& p, std::string_view where) {
+    require_in_range(p.theta, 0.5, 1.0, where, "theta");
+    require_positive(p.max_displacement_ratio, where, "max_displacement_ratio");
+  }
+
+  /// q_m = q + (1−θ)Δt v.
+  template <class T>
+  static void predict(const std::vector<vec3<T>>& q, const std::vector<vec3<T>>& v, T dt, T theta,
+                      std::vector<vec3<T>>& q_m) {
+    q_m.resize(q.size());
+    const T h = (T(1) - theta) * dt;
+    for (std::size_t i = 0; i < q.size(); ++i) q_m[i] = q[i] + h * v[i];
+  }
+
+  /// q ← q_m + θΔt v_{i+1}.
+  template <class T>
+  static void update_positions(const std::vector<vec3<T>>& q_m, const vec3<T>* v_next, T dt, T theta,
+                               std::vector<vec3<T>>& q) {
+    const T h = theta * dt;
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] = q_m[i] + h * v_next[i];
+  }
+
+  /// R ← exp(Δt ω_{i+θ}) R, renormalised; ω ← ω_{i+1}.
+  template <class T>
+  static void update_orientations(std::vector<quat<T>>& R, std::vector<vec3<T>>& omega, const vec3<T>* omega_next,
+                                  T dt, T theta) {
+    for (std::size_t i = 0; i < R.size(); ++i) {
+      const vec3<T> w = (T(1) - theta) * omega[i] + theta * omega_next[i];
+      R[i] = (math::exp_map<T>(dt * w) * R[i]).normalized();
+      omega[i] = omega_next[i];
+    }
+  }
+};
+
+static_assert(Integrator<moreau_jean>);
+
+}  // namespace moreau::integrators

@@ -1,0 +1,536 @@
+// SPDX-License-Identifier: MIT
+// The composition root: bodies, walls, materials and the persistent contact set of one
+// simulation, stepped by the configured integrator (DESIGN.md §1).
+//
+// One Moreau–Jean step, as data flowing:
+//   validate state + step guard → q_m = q + (1−θ)Δt v → grid over q_m → narrow phase
+//   → match last step's contacts (warm start p, continuous tangent frame)
+//   → v_free = v + Δt g (+ drag) → assemble records (W_αα, bias, μ) → NLGS
+//   → q = q_m + θΔt v_{i+1}, R = exp(Δt ω_θ) R → keep contacts for the next step.
+//
+// Warm start and persistence: a contact is keyed by (body slot a, partner), the partner
+// being body slot b > a or a wall. Last step's contacts are indexed by a with a counting
+// sort (CSR), so matching is O(contacts). Removing bodies compacts the arrays and renumbers
+// the kept contacts, so the others keep their warm start.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <moreau/boundaries/cylinder.hpp>
+#include <moreau/boundaries/plane.hpp>
+#include <moreau/contact/contact_problem.hpp>
+#include <moreau/contact/contact_record.hpp>
+#include <moreau/contact/detection/sphere_contacts.hpp>
+#include <moreau/contact/laws/material_table.hpp>
+#include <moreau/core/error.hpp>
+#include <moreau/core/math.hpp>
+#include <moreau/core/random.hpp>
+#include <moreau/particles/body_store.hpp>
+#include <moreau/report/step_report.hpp>
+#include <moreau/scene/concepts.hpp>
+#include <moreau/scene/defaults.hpp>
+
+namespace moreau {
+
+/// Handle of a wall: which kind and its index among walls of that kind.
+struct wall_handle {
+  enum class kind : std::uint8_t { plane, cylinder };
+  kind type;
+  std::uint32_t index;
+  friend bool operator==(const wall_handle&, const wall_handle&) = default;
+};
+
+/// Initial state of a body (SI units).
+template <std::floating_point T> struct body_state {
+  vec3<T> position = vec3<T>::Zero();          ///< centre [m]
+  vec3<T> velocity = vec3<T>::Zero();          ///< [m/s]
+  vec3<T> angular_velocity = vec3<T>::Zero();  ///< [rad/s]; ignored with translation_only
+  std::uint32_t material = 0;                  ///< from add_material
+};
+
+/// Cold per-contact data kept beside the hot records (for reports and sensors).
+template <std::floating_point T> struct contact_info {
+  std::uint32_t a;        ///< body slot
+  std::uint32_t partner;  ///< body slot b, or wall_bit | wall key
+  T gap;                  ///< gap at the detection configuration q_m [m]
+  T local_radius;         ///< smaller radius of the pair (the sphere's for a wall) [m]
+};
+
+template <class Config> class world {
+  static_assert(detail::check_config<Config>());
+
+ public:
+  using config = Config;
+  using scalar = typename Config::scalar;
+  using shape_type = shapes::sphere<scalar>;
+  static_assert(std::is_same_v<typename Config::shapes, shape_set<shape_type>>,
+                "moreau::world: this version supports shape_set<shapes::sphere<T>> only; convex polyhedra arrive "
+                "with issue #5");
+  using kinematics = typename Config::kinematics;
+  using law = typename Config::contact_law;
+  using solver_type = typename Config::solver;
+  using integrator_type = typename Config::integrator;
+  using drag_type = typename Config::drag;
+  using broad_phase_type = typename Config::broad_phase;
+  using store_type = body_store<shape_type, kinematics>;
+  static constexpr bool has_rotation = kinematics::has_rotation;
+  using record_type = contact::contact_record<scalar, law::impulse_dim, has_rotation>;
+  using impulse_type = typename record_type::impulse_type;
+  using plane_type = boundaries::plane<scalar>;
+  using cylinder_type = boundaries::cylinder<scalar>;
+
+  static constexpr std::uint32_t wall_bit = 0x80000000u;
+  static constexpr std::uint32_t cylinder_bit = 0x40000000u;
+
+  /// Runtime numbers of a world, SI units. Declared in the order of the policy slots so
+  /// designated initializers read like the config (STYLE.md §5.3).
+  struct definition {
+    vec3<scalar> gravity{scalar(0), scalar(0), scalar(-9.81)};  ///< body force per unit mass [m/s²]
+    typename law::parameters contact_law{};                     ///< defaults for unset material pairs
+    typename integrator_type::parameters integrator{};          ///< θ, step guard
+    typename solver_type::parameters solver{};                  ///< tolerance, sweeps
+    typename drag_type::parameters drag{};                      ///< fluid
+    typename broad_phase_type::parameters broad_phase{};        ///< grid
+    /// Extra detection margin [m]. Contacts are detected when gap ≤ alert_distance +
+    /// 2(v_max + ‖g‖Δt)Δt, which already covers any closing within the step; a margin
+    /// keeps resting contacts persistent. Larger = more contacts in the problem.
+    double alert_distance = 0.0;
+  };
+
+  world() : world(definition{}) {}
+  explicit world(const definition& def) : def_(def), materials_(law::pair_defaults(def.contact_law)) {
+    constexpr std::string_view where = "moreau::world";
+    require(math::all_finite(def_.gravity), where, "gravity must be finite", def_.gravity);
+    law::validate(def_.contact_law, where);
+    integrator_type::validate(def_.integrator, where);
+    solver_type::validate(def_.solver, where);
+    require(std::isfinite(def_.alert_distance) && def_.alert_distance >= 0.0, where,
+            "alert_distance must be finite and >= 0", def_.alert_distance);
+  }
+
+  // ---- scene building ---------------------------------------------------------------
+
+  std::uint32_t add_material(const contact::material& m) { return materials_.add(m); }
+  void set_interaction(std::uint32_t a, std::uint32_t b, const typename law::pair_parameters& p) {
+    materials_.set_pair(a, b, p);
+  }
+
+  wall_handle add(const plane_type& wall, std::uint32_t material = 0) {
+    wall.validate("moreau::world::add(plane)");
+    require_material(material);
+    planes_.push_back(wall.normalized());
+    plane_material_.push_back(material);
+    return {wall_handle::kind::plane, static_cast<std::uint32_t>(planes_.size() - 1)};
+  }
+
+  wall_handle add(const cylinder_type& wall, std::uint32_t material = 0) {
+    wall.validate("moreau::world::add(cylinder)");
+    require_material(material);
+    const cylinder_type c = wall.normalized();
+    for (std::size_t i = 0; i < bodies_.size(); ++i) check_fits(c, bodies_.position[i], bodies_.shape[i].radius);
+    cylinders_.push_back(c);
+    cylinder_material_.push_back(material);
+    return {wall_handle::kind::cylinder, static_cast<std::uint32_t>(cylinders_.size() - 1)};
+  }
+
+  /// Adds a sphere; mass and inertia follow from its radius and its material's density.
+  /// Returns its stable id.
+  std::uint64_t add_body(const shape_type& shape, const body_state<scalar>& state) {
+    constexpr std::string_view where = "moreau::world::add_body";
+    require_positive(shape.radius, where, "radius");
+    require(math::all_finite(state.position), where, "position must be finite", state.position);
+    require(math::all_finite(state.velocity), where, "velocity must be finite", state.velocity);
+    require(math::all_finite(state.angular_velocity), where, "angular_velocity must be finite",
+            state.angular_velocity);
+    require_material(state.material);
+    for (const auto& c : cylinders_) check_fits(c, state.position, shape.radius);
+    const scalar mass = scalar(materials_[state.material].density) * shape.volume();
+    require_positive(mass, where, "mass (density x volume)");
+    const std::uint64_t identity = next_id_++;
+    bodies_.push_back(shape, state.position, state.velocity, state.angular_velocity, mass,
+                      mass * shape.unit_inertia_scalar(), state.material, identity);
+    return identity;
+  }
+
+  /// Removes the bodies for which keep(slot) is false. The remaining bodies keep their
+  /// contacts' warm start. Returns how many were removed. O(N + contacts).
+  template <class Keep> std::size_t remove_bodies_if_not(Keep&& keep) {
+    const std::size_t removed = bodies_.compact(keep, new_slot_);
+    if (removed == 0) return 0;
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < previous_.size(); ++k) {
+      previous_contact p = previous_[k];
+      const std::uint32_t a = new_slot_[p.a];
+      if (a == removed_slot) continue;
+      if (!(p.partner & wall_bit)) {
+        const std::uint32_t b = new_slot_[p.partner];
+        if (b == removed_slot) continue;
+        p.partner = b;
+      }
+      p.a = a;
+      previous_[w++] = p;
+    }
+    previous_.resize(w);
+    records_.clear();
+    info_.clear();
+    return removed;
+  }
+
+  // ---- stepping ---------------------------------------------------------------------
+
+  /// Advances the world by dt [s] and returns the step's report.
+  const step_report& step(scalar dt) {
+    require_positive(dt, "moreau::world::step", "dt");
+    if constexpr (integrator_type::category == integrator_category::event_capturing) step_moreau_jean(dt);
+    time_ += double(dt);
+    ++step_count_;
+    return report_;
+  }
+
+  // ---- read access ------------------------------------------------------------------
+
+  [[nodiscard]] const store_type& bodies() const noexcept { return bodies_; }
+  /// Mutable state access for scene set-up (e.g. launching a sample); keep masses consistent.
+  [[nodiscard]] store_type& bodies() noexcept { return bodies_; }
+  [[nodiscard]] std::size_t body_count() const noexcept { return bodies_.size(); }
+  [[nodiscard]] std::span<const record_type> contacts() const noexcept { return records_; }
+  [[nodiscard]] std::span<const contact_info<scalar>> contact_infos() const noexcept { return info_; }
+  [[nodiscard]] const step_report& last_report() const noexcept { return report_; }
+  [[nodiscard]] const definition& parameters() const noexcept { return def_; }
+  [[nodiscard]] definition& parameters() noexcept { return def_; }
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] std::uint64_t step_count() const noexcept { return step_count_; }
+  [[nodiscard]] std::span<const plane_type> planes() const noexcept { return planes_; }
+  [[nodiscard]] std::span<const cylinder_type> cylinders() const noexcept { return cylinders_; }
+
+  /// Is contact k with the given wall?
+  [[nodiscard]] bool touches(std::size_t k, wall_handle w) const noexcept {
+    return info_[k].partner == wall_key(w);
+  }
+
+  /// Mean reaction of a wall on the bodies over the last step, Σ P_α/Δt [N] (world frame).
+  [[nodiscard]] vec3<scalar> wall_reaction(wall_handle w) const noexcept {
+    vec3<scalar> f = vec3<scalar>::Zero();
+    const std::uint32_t key = wall_key(w);
+    for (std::size_t k = 0; k < records_.size(); ++k)
+      if (info_[k].partner == key) f += world_impulse(records_[k]);
+    return last_dt_ > 0 ? vec3<scalar>(f / last_dt_) : f;
+  }
+
+  /// Impulse of contact k on its body a, world frame [N s].
+  [[nodiscard]] static vec3<scalar> world_impulse(const record_type& c) noexcept {
+    if constexpr (record_type::has_tangent)
+      return c.impulse[0] * c.normal + c.impulse[1] * c.tangent.t + c.impulse[2] * c.tangent.s;
+    else
+      return c.impulse * c.normal;
+  }
+
+  /// Σ ½ m v² (+ ½ I ω²) [J].
+  [[nodiscard]] double kinetic_energy() const noexcept {
+    double e = 0;
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      e += 0.5 * double(bodies_.velocity[i].squaredNorm() / bodies_.inverse_mass[i]);
+      if constexpr (has_rotation)
+        e += 0.5 * double(bodies_.angular_velocity[i].squaredNorm() / bodies_.inverse_inertia[i]);
+    }
+    return e;
+  }
+  /// Σ −m g·x, zero at the origin [J].
+  [[nodiscard]] double potential_energy() const noexcept {
+    double e = 0;
+    for (std::size_t i = 0; i < bodies_.size(); ++i)
+      e -= double(def_.gravity.dot(bodies_.position[i]) / bodies_.inverse_mass[i]);
+    return e;
+  }
+
+ private:
+  struct previous_contact {
+    std::uint32_t a;
+    std::uint32_t partner;
+    impulse_type impulse;
+    MOREAU_NO_UNIQUE_ADDRESS present_if<record_type::has_tangent, vec3<scalar>, contact::detail::tangent_tag> t;
+  };
+  struct detected_contact {
+    std::uint32_t a;
+    std::uint32_t partner;
+    contact::contact_geometry<scalar> geometry;
+  };
+
+  void require_material(std::uint32_t m) const { materials_.check_index(m); }
+
+  static void check_fits(const cylinder_type& c, const vec3<scalar>& x, scalar r) {
+    if (c.within_extent(x) && c.radial_distance(x) < c.radius)
+      require(r < c.radius, "moreau::world", "sphere radius must be smaller than the radius of the cylinder it is in",
+              r);
+  }
+
+  [[nodiscard]] std::uint32_t wall_key(wall_handle w) const noexcept {
+    return wall_bit | (w.type == wall_handle::kind::cylinder ? cylinder_bit : 0u) | w.index;
+  }
+  [[nodiscard]] std::uint32_t wall_material(std::uint32_t partner) const noexcept {
+    const std::uint32_t index = partner & ~(wall_bit | cylinder_bit);
+    return (partner & cylinder_bit) ? cylinder_material_[index] : plane_material_[index];
+  }
+
+  using clock = std::chrono::steady_clock;
+  static double seconds_since(clock::time_point t0) {
+    return std::chrono::duration<double>(clock::now() - t0).count();
+  }
+
+  // Validates the state (no NaN/inf) and the step guard; returns the largest speed.
+  scalar check_state(scalar dt) const {
+    constexpr std::string_view where = "moreau::world::step";
+    scalar v_max = 0;
+    scalar r_min = std::numeric_limits<scalar>::infinity();
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      if (!math::all_finite(bodies_.position[i]))
+        throw error(where, "position of body id " + std::to_string(bodies_.id[i]) + " is not finite",
+                    detail::to_text(bodies_.position[i]));
+      if (!math::all_finite(bodies_.velocity[i]))
+        throw error(where, "velocity of body id " + std::to_string(bodies_.id[i]) + " is not finite",
+                    detail::to_text(bodies_.velocity[i]));
+      if constexpr (has_rotation)
+        if (!math::all_finite(bodies_.angular_velocity[i]))
+          throw error(where, "angular velocity of body id " + std::to_string(bodies_.id[i]) + " is not finite",
+                      detail::to_text(bodies_.angular_velocity[i]));
+      v_max = std::max(v_max, bodies_.velocity[i].norm());
+      r_min = std::min(r_min, bodies_.shape[i].radius);
+    }
+    const double ratio = bodies_.empty() ? 0.0 : double(v_max * dt / r_min);
+    if (ratio > def_.integrator.max_displacement_ratio)
+      throw error(where,
+                  "time step too large: max |v| dt / r_min exceeds integrator.max_displacement_ratio = " +
+                      detail::to_text(def_.integrator.max_displacement_ratio) + "; reduce dt",
+                  detail::to_text(ratio));
+    return v_max;
+  }
+
+  void step_moreau_jean(scalar dt) {
+    const auto t_detect = clock::now();
+    const scalar theta = scalar(def_.integrator.theta);
+    const scalar v_max = check_state(dt);
+    const scalar alert =
+        scalar(def_.alert_distance) + 2 * (v_max + def_.gravity.norm() * dt) * dt;
+    integrator_type::predict(bodies_.position, bodies_.velocity, dt, theta, predicted_);
+    detect(alert);
+    if constexpr (solver_type::order::is_shuffled) {
+      split_mix64 rng(def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (step_count_ + 1)));
+      moreau::shuffle(detected_.begin(), detected_.size(), rng);
+    }
+    index_previous();
+    report_ = {};
+    report_.detection_seconds = seconds_since(t_detect);
+
+    const auto t_free = clock::now();
+    free_velocity(dt);
+    assemble(dt);
+    report_.free_velocity_seconds = seconds_since(t_free);
+
+    const auto t_solve = clock::now();
+    contact::contact_problem<record_type> problem{records_, free_local_, velocity_, {}};
+    if constexpr (record_type::has_levers) problem.spin = spin_;
+    report_.solver = solver_.solve(problem, def_.solver);
+    report_.solve_seconds = seconds_since(t_solve);
+
+    const auto t_update = clock::now();
+    measure_interpenetration(problem, dt, theta);
+    integrator_type::update_positions(predicted_, velocity_.data(), dt, theta, bodies_.position);
+    std::copy_n(velocity_.begin(), bodies_.size(), bodies_.velocity.begin());
+    if constexpr (has_rotation) {
+      if constexpr (record_type::has_levers)
+        integrator_type::update_orientations(bodies_.orientation, bodies_.angular_velocity, spin_.data(), dt, theta);
+      else
+        integrator_type::update_orientations(bodies_.orientation, bodies_.angular_velocity,
+                                             bodies_.angular_velocity.data(), dt, theta);
+    }
+    remember_contacts();
+    last_dt_ = dt;
+    report_.bodies = bodies_.size();
+    report_.contacts = records_.size();
+    report_.update_seconds = seconds_since(t_update);
+  }
+
+  void detect(scalar alert) {
+    detected_.clear();
+    const std::size_t n = bodies_.size();
+    radii_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) radii_[i] = bodies_.shape[i].radius;
+    broad_phase_.rebuild(std::span<const vec3<scalar>>(predicted_), std::span<const scalar>(radii_), alert);
+    broad_phase_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+      if (auto g = contact::collide_spheres(predicted_[i], radii_[i], predicted_[j], radii_[j], alert))
+        detected_.push_back({i, j, *g});
+    });
+    for (std::uint32_t i = 0; i < n; ++i) {
+      for (std::uint32_t w = 0; w < planes_.size(); ++w)
+        if (auto g = contact::collide_sphere_wall(predicted_[i], radii_[i], planes_[w], alert))
+          detected_.push_back({i, wall_bit | w, *g});
+      for (std::uint32_t w = 0; w < cylinders_.size(); ++w)
+        if (auto g = contact::collide_sphere_wall(predicted_[i], radii_[i], cylinders_[w], alert))
+          detected_.push_back({i, wall_bit | cylinder_bit | w, *g});
+    }
+  }
+
+  // CSR of last step's contacts by body a: previous_start_[a] .. previous_start_[a+1].
+  void index_previous() {
+    const std::size_t n = bodies_.size();
+    previous_start_.assign(n + 2, 0);
+    for (const auto& p : previous_) ++previous_start_[p.a + 2];
+    for (std::size_t i = 2; i < n + 2; ++i) previous_start_[i] += previous_start_[i - 1];
+    previous_sorted_.resize(previous_.size());
+    for (std::uint32_t k = 0; k < previous_.size(); ++k) previous_sorted_[previous_start_[previous_[k].a + 1]++] = k;
+  }
+
+  [[nodiscard]] const previous_contact* find_previous(std::uint32_t a, std::uint32_t partner) const noexcept {
+    for (std::uint32_t k = previous_start_[a]; k < previous_start_[a + 1]; ++k) {
+      const previous_contact& p = previous_[previous_sorted_[k]];
+      if (p.partner == partner) return &p;
+    }
+    return nullptr;
+  }
+
+  // v_free = v + Δt g (+ drag), into the accumulators; slot N is the static wall body.
+  void free_velocity(scalar dt) {
+    const std::size_t n = bodies_.size();
+    velocity_.resize(n + 1);
+    const vec3<scalar> dv = dt * def_.gravity;
+    for (std::size_t i = 0; i < n; ++i) velocity_[i] = bodies_.velocity[i] + dv;
+    velocity_[n].setZero();
+    if constexpr (record_type::has_levers) {
+      spin_.resize(n + 1);
+      std::copy_n(bodies_.angular_velocity.begin(), n, spin_.begin());
+      spin_[n].setZero();
+    }
+  }
+
+  void assemble(scalar dt) {
+    const std::uint32_t wall_body = static_cast<std::uint32_t>(bodies_.size());
+    const double inv_dt = 1.0 / double(dt);
+    records_.clear();
+    info_.clear();
+    free_local_.clear();
+    contact::contact_problem<record_type> problem{records_, free_local_, velocity_, {}};
+    if constexpr (record_type::has_levers) problem.spin = spin_;
+    for (const detected_contact& d : detected_) {
+      const bool is_wall = (d.partner & wall_bit) != 0;
+      const std::uint32_t a = d.a;
+      const std::uint32_t b = is_wall ? wall_body : d.partner;
+      const auto& g = d.geometry;
+      const std::uint32_t mat_b = is_wall ? wall_material(d.partner) : bodies_.material[b];
+      const auto& pair = materials_.pair(bodies_.material[a], mat_b);
+      // Relative normal velocity at the start of the step (for Newton restitution).
+      const vec3<scalar> vb = is_wall ? vec3<scalar>::Zero() : bodies_.velocity[b];
+      const double u_n_begin = double((bodies_.velocity[a] - vb).dot(g.normal));
+      double bias = 0;
+      if (!law::normal_bias(pair, def_.contact_law, double(g.gap), u_n_begin, inv_dt, bias)) continue;
+
+      record_type c{};
+      c.a = a;
+      c.b = b;
+      c.normal = g.normal;
+      c.inverse_mass_a = bodies_.inverse_mass[a];
+      c.inverse_mass_b = is_wall ? scalar(0) : bodies_.inverse_mass[b];
+      const scalar w_n = c.inverse_mass_a + c.inverse_mass_b;
+      c.inverse_w_n = scalar(1) / w_n;
+      c.bias = scalar(bias);
+      const previous_contact* prev = find_previous(a, d.partner);
+      if constexpr (record_type::has_tangent) {
+        // Keep last step's tangent, re-orthogonalised to the new normal: the frame and
+        // so the warm-start impulse stay continuous for a persistent contact.
+        vec3<scalar> t = prev ? vec3<scalar>(prev->t - prev->t.dot(g.normal) * g.normal) : vec3<scalar>::Zero();
+        const scalar tn = t.norm();
+        t = tn > scalar(1e-6) ? vec3<scalar>(t / tn) : math::any_orthogonal_unit(g.normal);
+        c.tangent.t = t;
+        c.tangent.s = g.normal.cross(t);
+        c.tangent.friction = scalar(law::friction_of(pair));
+        scalar w_t = w_n;
+        if constexpr (record_type::has_levers) {
+          const scalar ia = bodies_.inverse_inertia[a];
+          const scalar ib = is_wall ? scalar(0) : bodies_.inverse_inertia[b];
+          c.levers = {g.lever_a, g.lever_b, ia * g.lever_a, ib * g.lever_b};
+          w_t += g.lever_a * g.lever_a * ia + g.lever_b * g.lever_b * ib;
+        }
+        c.tangent.inverse_w_t = scalar(1) / w_t;
+        c.impulse = prev ? prev->impulse : impulse_type::Zero();
+      } else {
+        c.impulse = prev ? prev->impulse : scalar(0);
+      }
+      records_.push_back(c);
+      const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);
+      info_.push_back({a, d.partner, g.gap, r_local});
+      // q_α = H_αᵀ v_free + bias e_N, evaluated before any impulse is applied.
+      impulse_type q = problem.local_velocity(c);
+      if constexpr (record_type::has_tangent) q[0] += c.bias; else q += c.bias;
+      free_local_.push_back(q);
+    }
+    // Warm start: push the previous impulses into the accumulators.
+    problem.contacts = records_;
+    problem.free_velocity = free_local_;
+    for (const record_type& c : records_) problem.apply_impulse(c, c.impulse);
+  }
+
+  // g_end ≈ g_m + θΔt u_n,i+1: the first-order gap at the end of the step.
+  void measure_interpenetration(const contact::contact_problem<record_type>& problem, scalar dt, scalar theta) {
+    double max_ratio = 0, sum_ratio = 0;
+    for (std::size_t k = 0; k < records_.size(); ++k) {
+      const auto u = problem.local_velocity(records_[k]);
+      scalar u_n;
+      if constexpr (record_type::has_tangent) u_n = u[0]; else u_n = u;
+      const scalar g_end = info_[k].gap + theta * dt * u_n;
+      const double ratio = double(std::max(scalar(0), -g_end) / info_[k].local_radius);
+      max_ratio = std::max(max_ratio, ratio);
+      sum_ratio += ratio;
+    }
+    report_.max_interpenetration = max_ratio;
+    report_.mean_interpenetration = records_.empty() ? 0.0 : sum_ratio / double(records_.size());
+  }
+
+  void remember_contacts() {
+    previous_.resize(records_.size());
+    for (std::size_t k = 0; k < records_.size(); ++k) {
+      previous_[k].a = info_[k].a;
+      previous_[k].partner = info_[k].partner;
+      previous_[k].impulse = records_[k].impulse;
+      if constexpr (record_type::has_tangent) previous_[k].t = records_[k].tangent.t;
+    }
+  }
+
+  definition def_;
+  contact::material_table<law> materials_;
+  store_type bodies_;
+  std::vector<plane_type> planes_;
+  std::vector<std::uint32_t> plane_material_;
+  std::vector<cylinder_type> cylinders_;
+  std::vector<std::uint32_t> cylinder_material_;
+  MOREAU_NO_UNIQUE_ADDRESS solver_type solver_{};
+  broad_phase_type broad_phase_{};
+
+  // Step work arrays, reused: no allocation per step once warmed up.
+  std::vector<vec3<scalar>> predicted_;
+  std::vector<scalar> radii_;
+  std::vector<detected_contact> detected_;
+  std::vector<record_type> records_;
+  std::vector<contact_info<scalar>> info_;
+  std::vector<impulse_type> free_local_;
+  std::vector<vec3<scalar>> velocity_;
+  std::vector<vec3<scalar>> spin_;
+  std::vector<previous_contact> previous_;
+  std::vector<std::uint32_t> previous_start_;
+  std::vector<std::uint32_t> previous_sorted_;
+  std::vector<std::uint32_t> new_slot_;
+
+  step_report report_{};
+  scalar last_dt_ = 0;
+  double time_ = 0;
+  std::uint64_t step_count_ = 0;
+  std::uint64_t next_id_ = 0;
+};
+
+}  // namespace moreau

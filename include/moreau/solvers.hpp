@@ -1,0 +1,8 @@
+// SPDX-License-Identifier: MIT
+// One-step contact solvers and their convergence criteria.
+#pragma once
+
+#include <moreau/solvers/concepts.hpp>
+#include <moreau/solvers/contact_order.hpp>
+#include <moreau/solvers/convergence.hpp>
+#include <moreau/solvers/nonlinear_gauss_seidel.hpp>

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: MIT
+// Nonlinear (projected, block) Gauss–Seidel for the frictional contact problem of one step
+// (MODEL.md eq. 1, §4.3; Jean 1999; LMGC90 nlgs). Matrix-free: contact α reads its bodies'
+// velocity accumulators, so b_α = u_α − W_αα p_α,old (+ bias) holds the other contacts'
+// current impulses, solves its local problem exactly (contact_problem.hpp) and pushes
+// Δp_α back with M⁻¹ H_α:
+//
+//   for each block of k sweeps:                        k = sweeps_per_check
+//     for α in order:  p_α ← (1−ω) p_α + ω LocalSolve(b_α);  v += M⁻¹ H_α Δp_α
+//     check: for every α, without applying, r⁰ = p_α, r¹ = LocalSolve(b_α) → LMGC90 norms,
+//            and the natural-map residual at r⁰ → stop when the criterion holds
+//
+// A check costs about one sweep, so with k = 50 it is ~2 % of the solver time (reported).
+// Warm start comes from the caller: p_α enters with the previous step's impulse.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string_view>
+#include <type_traits>
+
+#include <moreau/contact/contact_problem.hpp>
+#include <moreau/core/cone.hpp>
+#include <moreau/core/error.hpp>
+#include <moreau/solvers/concepts.hpp>
+#include <moreau/solvers/contact_order.hpp>
+#include <moreau/solvers/convergence.hpp>
+
+namespace moreau::solvers {
+
+template <class Criterion = criteria::qm16, class Order = order::shuffled> struct nonlinear_gauss_seidel {
+  using criterion = Criterion;
+  using order = Order;
+
+  struct parameters {
+    double tolerance = 1.666e-4;  ///< threshold of the criterion; smaller = more sweeps [-]
+    int sweeps_per_check = 50;    ///< k: sweeps between two checks; larger = cheaper checks, coarser stop [-]
+    int max_checks = 200;         ///< cap on checks: at most k·max_checks sweeps per step [-]
+    double relaxation = 1.0;      ///< ω ∈ (0, 2): over/under-relaxation of each local update [-]
+    std::uint64_t seed = 1;       ///< seed of the shuffled order [-]
+  };
+
+  static void validate(const parameters& p, std::string_view where) {
+    require_positive(p.tolerance, where, "solver tolerance");
+    require(p.sweeps_per_check >= 1, where, "solver sweeps_per_check must be >= 1", p.sweeps_per_check);
+    require(p.max_checks >= 1, where, "solver max_checks must be >= 1", p.max_checks);
+    require(p.relaxation > 0.0 && p.relaxation < 2.0, where, "solver relaxation must lie in (0, 2)", p.relaxation);
+  }
+
+  template <class Record>
+  solve_report solve(const contact::contact_problem<Record>& problem, const parameters& params) const {
+    solve_report report;
+    if (problem.size() == 0) return report;
+    using T = typename contact::contact_problem<Record>::scalar;
+    const T omega = T(params.relaxation);
+    for (int check = 0; check < params.max_checks; ++check) {
+      for (int sweep = 0; sweep < params.sweeps_per_check; ++sweep) {
+        if (omega == T(1))
+          sweep_once<false>(problem, omega);
+        else
+          sweep_once<true>(problem, omega);
+      }
+      report.iterations += params.sweeps_per_check;
+      const auto t0 = std::chrono::steady_clock::now();
+      report.measures = measure(problem);
+      report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++report.checks;
+      report.error = Criterion::error(report.measures);
+      report.converged = Criterion::converged(report.measures, params.tolerance);
+      if (report.converged) break;
+    }
+    return report;
+  }
+
+  /// Both families of convergence measures at the current impulses, without changing them.
+  template <class Record> static convergence_measures measure(const contact::contact_problem<Record>& problem) {
+    using T = typename contact::contact_problem<Record>::scalar;
+    double sum_dvdv = 0, max_dvdv = 0, sum_dvdvrr = 0, max_dvdvrr = 0, sum_dvor = 0, sum_wrr = 0, sum_wrwr = 0;
+    double sum_f = 0, sum_q = 0, sum_r = 0, sum_u = 0;
+    std::size_t loaded = 0;
+    for (std::size_t k = 0; k < problem.size(); ++k) {
+      const Record& c = problem.contacts[k];
+      const auto u = problem.local_velocity(c);
+      const auto r0 = c.impulse;
+      const auto r1 = contact::local_solution(c, u);
+      const auto wr0 = contact::delassus_times(c, r0);
+      const auto wr1 = contact::delassus_times(c, r1);
+      const auto dv = contact::delassus_times(c, decltype(r0)(r0 - r1));
+      const auto rbar = decltype(r0)((r0 + r1) / T(2));
+      const double dvdv = double(square(dv));
+      sum_dvdv += dvdv;
+      max_dvdv = std::max(max_dvdv, dvdv);
+      const double dvdvrr = dvdv * double(square(rbar));
+      sum_dvdvrr += dvdvrr;
+      max_dvdvrr = std::max(max_dvdvrr, dvdvrr);
+      sum_dvor += double(dot(rbar, dv));
+      sum_wrr += 0.5 * double(dot(wr0, r0) + dot(wr1, r1));
+      sum_wrwr += 0.5 * double(square(wr0) + square(wr1));
+      if (normal_of(r1) > T(0)) ++loaded;
+
+      // Natural map (Siconos fc3d_compute_error): u_full = W r + q = H^T v + bias e_N.
+      auto u_full = u;
+      normal_of(u_full) += c.bias;
+      if constexpr (Record::has_tangent) {
+        const T mu = c.tangent.friction;
+        vec3<T> w = r0 - u_full;
+        w[0] -= mu * std::hypot(u_full[1], u_full[2]);
+        const vec3<T> f = r0 - math::project_onto_cone(w, mu);
+        sum_f += double(f.squaredNorm());
+      } else {
+        const T f = r0 - std::max(T(0), r0 - u_full);
+        sum_f += double(f * f);
+      }
+      sum_q += double(square(problem.free_velocity[k]));
+      sum_r += double(square(r0));
+      sum_u += double(square(u_full));
+    }
+    convergence_measures m;
+    m.loaded_contacts = loaded;
+    if (loaded > 0 && sum_wrwr > 0 && sum_wrr > 0) {
+      const double n = double(loaded);
+      const double quad_wr = std::sqrt(sum_wrwr / n);
+      const double mean_wrr = sum_wrr / n;
+      m.quad_dv = std::sqrt(sum_dvdv / n) / quad_wr;
+      m.maxm_dv = std::sqrt(max_dvdv) / quad_wr;
+      m.quad_dvr = std::sqrt(sum_dvdvrr / n) / mean_wrr;
+      m.maxm_dvr = std::sqrt(max_dvdvrr) / mean_wrr;
+      m.mean_dv_or = sum_dvor / sum_wrr;
+    }
+    const double scale = std::sqrt(std::max({sum_q, sum_r, sum_u}));
+    m.natural_map_error = scale > std::numeric_limits<double>::epsilon() ? std::sqrt(sum_f) / scale : std::sqrt(sum_f);
+    return m;
+  }
+
+ private:
+  template <bool Relaxed, class Record, class T>
+  static void sweep_once(const contact::contact_problem<Record>& problem, T omega) {
+    using impulse = typename Record::impulse_type;
+    for (Record& c : problem.contacts) {
+      impulse p = contact::local_solution(c, problem.local_velocity(c));
+      if constexpr (Relaxed) p = omega * p + (T(1) - omega) * c.impulse;
+      const impulse dp = p - c.impulse;
+      c.impulse = p;
+      problem.apply_impulse(c, dp);
+    }
+  }
+
+  template <class V> static auto square(const V& v) noexcept {
+    if constexpr (std::is_arithmetic_v<V>) return v * v; else return v.squaredNorm();
+  }
+  template <class V> static auto dot(const V& a, const V& b) noexcept {
+    if constexpr (std::is_arithmetic_v<V>) return a * b; else return a.dot(b);
+  }
+  template <class V> static auto& normal_of(V& v) noexcept {
+    if constexpr (std::is_arithmetic_v<V>) return v; else return v[0];
+  }
+  template <class V> static auto normal_of(const V& v) noexcept {
+    if constexpr (std::is_arithmetic_v<V>) return v; else return v[0];
+  }
+};
+
+}  // namespace moreau::solvers
