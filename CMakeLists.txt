@@ -1,0 +1,96 @@
+# SPDX-License-Identifier: MIT
+# Moreau: a header-only C++20 Non-Smooth Contact Dynamics engine.
+# The library is one INTERFACE target, moreau::moreau. Tests, examples, benchmarks, warning
+# flags and optional extras exist only when Moreau is the top-level project (STYLE.md §5.8), so
+# a consumer using add_subdirectory/FetchContent gets the library and nothing else.
+cmake_minimum_required(VERSION 3.25)
+project(moreau VERSION 0.1.0 LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# ---------------------------------------------------------------------------------------------
+# The library
+# ---------------------------------------------------------------------------------------------
+add_library(moreau INTERFACE)
+add_library(moreau::moreau ALIAS moreau)
+target_compile_features(moreau INTERFACE cxx_std_20)
+target_include_directories(moreau INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Eigen3::Eigen is an imported target, so CMake passes its include directory with -isystem:
+# Eigen's own warnings never reach our -Werror builds. Never add warning flags here.
+target_link_libraries(moreau INTERFACE Eigen3::Eigen)
+
+# ---------------------------------------------------------------------------------------------
+# Development build (top level only)
+# ---------------------------------------------------------------------------------------------
+if(PROJECT_IS_TOP_LEVEL)
+  option(MOREAU_BUILD_TESTS "Build the Moreau tests" ON)
+  option(MOREAU_BUILD_EXAMPLES "Build the Moreau examples" ON)
+  option(MOREAU_BUILD_BENCHMARKS "Build the Moreau benchmarks (use a Release build)" OFF)
+  option(MOREAU_ENABLE_HDF5 "Look for HDF5 (C) for the optional HDF5 writer" OFF)
+  option(MOREAU_ENABLE_OPENMP "Build our own targets with OpenMP" OFF)
+  option(MOREAU_WARNINGS_AS_ERRORS "Turn warnings into errors on our own targets" ON)
+
+  get_property(_moreau_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+  if(NOT _moreau_multi_config AND NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+    message(STATUS "moreau: no CMAKE_BUILD_TYPE given, using Release")
+  endif()
+
+  # Our own code builds as ISO C++20 (-std=c++20, not gnu++20), so it cannot lean on extensions.
+  set(CMAKE_CXX_EXTENSIONS OFF)
+
+  # Warnings for the code we compile ourselves (tests, examples, benchmarks). Headers of
+  # imported targets (Eigen, Catch2) are SYSTEM and stay quiet; our own include/ is not.
+  add_library(moreau_dev_flags INTERFACE)
+  set(_moreau_gcc_like "$<CXX_COMPILER_ID:GNU,Clang,AppleClang>")
+  set(_moreau_msvc "$<CXX_COMPILER_ID:MSVC>")
+  set(_moreau_werror "$<BOOL:${MOREAU_WARNINGS_AS_ERRORS}>")
+  target_compile_options(
+    moreau_dev_flags
+    INTERFACE "$<${_moreau_gcc_like}:-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion;-Wno-sign-conversion>"
+              "$<$<AND:${_moreau_gcc_like},${_moreau_werror}>:-Werror>"
+              "$<${_moreau_msvc}:/W4;/permissive->"
+              "$<$<AND:${_moreau_msvc},${_moreau_werror}>:/WX>")
+
+  if(MOREAU_ENABLE_OPENMP)
+    find_package(OpenMP REQUIRED COMPONENTS CXX)
+    target_link_libraries(moreau_dev_flags INTERFACE OpenMP::OpenMP_CXX)
+  endif()
+
+  if(MOREAU_ENABLE_HDF5)
+    # Nothing uses it yet; a target that writes HDF5 will link hdf5::hdf5.
+    find_package(HDF5 REQUIRED COMPONENTS C)
+  endif()
+
+  if(MOREAU_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  if(MOREAU_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+  endif()
+  if(MOREAU_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Install and export: find_package(moreau CONFIG) after `cmake --install`
+# ---------------------------------------------------------------------------------------------
+set(MOREAU_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/moreau)
+
+install(TARGETS moreau EXPORT moreauTargets)
+install(DIRECTORY include/moreau DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT moreauTargets NAMESPACE moreau:: DESTINATION ${MOREAU_INSTALL_CMAKEDIR})
+
+configure_package_config_file(cmake/moreauConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/moreauConfig.cmake
+                              INSTALL_DESTINATION ${MOREAU_INSTALL_CMAKEDIR})
+# Header-only: one package serves every architecture (mdspan).
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/moreauConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/moreauConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/moreauConfigVersion.cmake
+        DESTINATION ${MOREAU_INSTALL_CMAKEDIR})

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+# Every benchmarks/<name>.cpp and benchmarks/<sub>/<name>.cpp is the executable <name> (one
+# main each). Names must be unique across subfolders. Configure with the `bench` preset
+# (Release): timings from any other build type are not meaningful.
+# Executables land in <build>/benchmarks/<name>. Catch2, when installed, is linked so a file
+# may use BENCHMARK (define CATCH_CONFIG_MAIN and CATCH_CONFIG_ENABLE_BENCHMARKING itself).
+file(GLOB moreau_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+if(NOT moreau_bench_sources)
+  message(STATUS "moreau: no benchmarks yet (benchmarks/<name>.cpp, benchmarks/<sub>/<name>.cpp)")
+  return()
+endif()
+
+get_property(_moreau_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(NOT _moreau_multi_config AND NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+  message(WARNING "moreau: benchmarks built with CMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}; "
+                  "use the Release `bench` preset (cmake --preset bench) for timings")
+endif()
+
+find_package(Catch2 2 QUIET)
+
+foreach(source ${moreau_bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  if(TARGET ${name})
+    message(FATAL_ERROR "moreau: benchmark benchmarks/${rel} is named like an existing target '${name}'; rename it")
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE moreau::moreau moreau_dev_flags)
+  if(TARGET Catch2::Catch2)
+    target_link_libraries(${name} PRIVATE Catch2::Catch2)
+  endif()
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: MIT
+# Every folder examples/<name>/ with a main.cpp is the executable <name>, built from all .cpp
+# files in that folder (tools/demo.sh runs one: DEMO=<name> bash tools/demo.sh).
+# Executables land in <build>/examples/<name>.
+file(GLOB moreau_example_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
+if(NOT moreau_example_mains)
+  message(STATUS "moreau: no examples yet (examples/<name>/main.cpp)")
+  return()
+endif()
+
+foreach(main ${moreau_example_mains})
+  get_filename_component(dir ${main} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  if(TARGET ${name})
+    message(FATAL_ERROR "moreau: example '${name}' clashes with an existing target of that name; rename examples/${name}/")
+  endif()
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE moreau::moreau moreau_dev_flags)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: MIT
+# One binary per test folder (STYLE.md §5.8):
+#   unit/     Catch2, mirrors include/           → moreau_unit_tests     (ctest: unit.<case>)
+#   physics/  Catch2, analytic & convergence     → moreau_physics_tests  (ctest: physics.<case>)
+#   static/   static_assert only; the build is the test → moreau_static_tests (ctest: static.compile)
+#   fail/     must-not-compile, message pinned by regex  (ctest: fail.<name>, see fail/CMakeLists.txt)
+#   package/  consumer project, installed and as a subdirectory (ctest: package.*)
+# New .cpp files are picked up at the next build (CONFIGURE_DEPENDS); no list to edit.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# What every test translation unit gets: the library, our warnings, and the checks that the
+# Release preset would otherwise compile out (assertions stay on in tested code).
+add_library(moreau_test_settings INTERFACE)
+target_link_libraries(moreau_test_settings INTERFACE moreau::moreau moreau_dev_flags)
+target_compile_definitions(
+  moreau_test_settings
+  INTERFACE MOREAU_ENABLE_VALIDATE MOREAU_ENABLE_ASSERT
+            # So a test can check that include/moreau/core/version.hpp agrees with project().
+            MOREAU_CMAKE_PROJECT_VERSION="${PROJECT_VERSION}"
+            MOREAU_CMAKE_PROJECT_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+            MOREAU_CMAKE_PROJECT_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+            MOREAU_CMAKE_PROJECT_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+
+# moreau_add_catch_binary(<folder> <target> <ctest prefix>): all .cpp under <folder>, with
+# <folder>/main.cpp as the Catch2 main. Skipped while the folder holds nothing but main.cpp.
+function(moreau_add_catch_binary folder target prefix)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  set(tests ${sources})
+  list(REMOVE_ITEM tests ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/main.cpp)
+  if(NOT tests)
+    message(STATUS "moreau: tests/${folder}/ has no test files yet, ${target} not built")
+    return()
+  endif()
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE moreau_test_settings Catch2::Catch2)
+  catch_discover_tests(${target} TEST_PREFIX "${prefix}")
+endfunction()
+
+moreau_add_catch_binary(unit moreau_unit_tests "unit.")
+moreau_add_catch_binary(physics moreau_physics_tests "physics.")
+
+# Compile-only checks: every .cpp under static/ is static_asserts; main.cpp makes it a program.
+file(GLOB_RECURSE moreau_static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp)
+add_executable(moreau_static_tests ${moreau_static_sources})
+target_link_libraries(moreau_static_tests PRIVATE moreau_test_settings)
+add_test(NAME static.compile COMMAND moreau_static_tests)
+
+# Must-not-compile tests.
+add_subdirectory(fail)
+
+# The library as a consumer sees it: `cmake --install` + find_package, and add_subdirectory.
+foreach(mode find_package add_subdirectory)
+  add_test(NAME package.${mode}
+           COMMAND ${CMAKE_COMMAND} -D MODE=${mode} -D MOREAU_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -D MOREAU_BINARY_DIR=${PROJECT_BINARY_DIR} -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package/${mode}
+                   -D CONFIG=$<CONFIG> "-D GENERATOR=${CMAKE_GENERATOR}" -D CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -D EXPECTED_VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  # It configures and builds a project: one build at a time (shared with the fail tests).
+  set_tests_properties(package.${mode} PROPERTIES RESOURCE_LOCK build LABELS package)
+endforeach()

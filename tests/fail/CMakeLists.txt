@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: MIT
+# Must-not-compile tests, after Eigen's failtest (STYLE.md §5.8). Each case is one file
+# tests/fail/<name>.cpp that misuses the library; its target fail_<name> is left out of ALL and
+# the CTest case fail.<name> builds it. The case passes only when
+#   1. the build fails, and
+#   2. the build output matches <regex> (our static_assert sentence).
+# A case that compiles, or that breaks for an unrelated reason (a typo, a missing include),
+# fails. Compiler output is taken with LC_ALL=C so quotes are plain ASCII.
+#
+# <regex> is a CMake regular expression matched against the whole build log; escape regex
+# characters of the message ("moreau::shape_set<\\.\\.\\.>", "\\(got"). It may contain ';'.
+# The cases build one at a time (RESOURCE_LOCK build), not in parallel with each other or with
+# the package tests.
+
+function(moreau_add_fail_test name regex)
+  set(target fail_${name})
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  # Only the library and the test macros: no -Werror, so a warning cannot mask the message.
+  target_link_libraries(${target} PRIVATE moreau::moreau)
+  target_compile_definitions(${target} PRIVATE MOREAU_ENABLE_VALIDATE MOREAU_ENABLE_ASSERT)
+  set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE EXCLUDE_FROM_DEFAULT_BUILD TRUE)
+
+  # The regex goes through a file, so any character (';' included) reaches the check intact.
+  set(regex_file ${CMAKE_CURRENT_BINARY_DIR}/${target}.regex)
+  file(WRITE ${regex_file} "${regex}")
+  add_test(NAME fail.${name}
+           COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${CMAKE_BINARY_DIR} -D TARGET=${target} -D CONFIG=$<CONFIG>
+                   -D REGEX_FILE=${regex_file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fail_test.cmake)
+  set_tests_properties(fail.${name} PROPERTIES RESOURCE_LOCK build LABELS fail)
+endfunction()
+
+# ---------------------------------------------------------------------------------------------
+# The cases: one line each, moreau_add_fail_test(<file name without .cpp> "<regex>").
+# Group them by the header whose static_assert they pin.
+# ---------------------------------------------------------------------------------------------
