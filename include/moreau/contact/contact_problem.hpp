@@ -75,15 +75,15 @@ template <class Record> struct contact_problem {
   }
 };
 
-/// W_αα r for the diagonal sphere operator.
+/// Diagonal of W_αα for the sphere operator: w_n, or (w_n, w_t, w_t).
 template <std::floating_point T, int D, bool R>
-[[nodiscard]] MOREAU_FORCE_INLINE typename contact_record<T, D, R>::impulse_type delassus_times(
-    const contact_record<T, D, R>& c, const typename contact_record<T, D, R>::impulse_type& r) noexcept {
+[[nodiscard]] MOREAU_FORCE_INLINE typename contact_record<T, D, R>::impulse_type delassus_diagonal(
+    const contact_record<T, D, R>& c) noexcept {
   if constexpr (D == 3) {
     const T wt = T(1) / c.tangent.inverse_w_t;
-    return {r[0] / c.inverse_w_n, wt * r[1], wt * r[2]};
+    return {T(1) / c.inverse_w_n, wt, wt};
   } else {
-    return r / c.inverse_w_n;
+    return T(1) / c.inverse_w_n;
   }
 }
 

@@ -15,7 +15,7 @@ namespace moreau::math {
 
 template <std::floating_point T>
 [[nodiscard]] inline vec3<T> project_onto_cone(const vec3<T>& r, T mu) noexcept {
-  const T rho = std::hypot(r[1], r[2]);
+  const T rho = std::sqrt(r[1] * r[1] + r[2] * r[2]);
   if (rho <= mu * r[0]) return r;
   if (mu * rho <= -r[0]) return vec3<T>::Zero();
   const T rn = (r[0] + mu * rho) / (T(1) + mu * mu);

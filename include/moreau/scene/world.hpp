@@ -99,10 +99,12 @@ template <class Config> class world {
     typename solver_type::parameters solver{};                  ///< tolerance, sweeps
     typename drag_type::parameters drag{};                      ///< fluid
     typename broad_phase_type::parameters broad_phase{};        ///< grid
-    /// Extra detection margin [m]. Contacts are detected when gap ≤ alert_distance +
-    /// 2(v_max + ‖g‖Δt)Δt, which already covers any closing within the step; a margin
-    /// keeps resting contacts persistent. Larger = more contacts in the problem.
+    /// Detection margin [m]. Contacts are detected when gap ≤ alert_distance +
+    /// alert_fraction·r_min + 2(v_max + ‖g‖Δt)Δt: the last term covers any closing within the
+    /// step, the margins keep resting contacts persistent (warm start). Larger = more
+    /// (open) contacts in the problem.
     double alert_distance = 0.0;
+    double alert_fraction = 0.05;  ///< margin in units of the smallest radius [-]
   };
 
   world() : world(definition{}) {}
@@ -114,6 +116,8 @@ template <class Config> class world {
     solver_type::validate(def_.solver, where);
     require(std::isfinite(def_.alert_distance) && def_.alert_distance >= 0.0, where,
             "alert_distance must be finite and >= 0", def_.alert_distance);
+    require(std::isfinite(def_.alert_fraction) && def_.alert_fraction >= 0.0, where,
+            "alert_fraction must be finite and >= 0", def_.alert_fraction);
   }
 
   // ---- scene building ---------------------------------------------------------------
@@ -285,8 +289,12 @@ template <class Config> class world {
     return std::chrono::duration<double>(clock::now() - t0).count();
   }
 
-  // Validates the state (no NaN/inf) and the step guard; returns the largest speed.
-  scalar check_state(scalar dt) const {
+  struct state_extent {
+    scalar max_speed;
+    scalar min_radius;
+  };
+  // Validates the state (no NaN/inf) and the step guard.
+  state_extent check_state(scalar dt) const {
     constexpr std::string_view where = "moreau::world::step";
     scalar v_max = 0;
     scalar r_min = std::numeric_limits<scalar>::infinity();
@@ -310,15 +318,15 @@ template <class Config> class world {
                   "time step too large: max |v| dt / r_min exceeds integrator.max_displacement_ratio = " +
                       detail::to_text(def_.integrator.max_displacement_ratio) + "; reduce dt",
                   detail::to_text(ratio));
-    return v_max;
+    return {v_max, bodies_.empty() ? scalar(0) : r_min};
   }
 
   void step_moreau_jean(scalar dt) {
     const auto t_detect = clock::now();
     const scalar theta = scalar(def_.integrator.theta);
-    const scalar v_max = check_state(dt);
-    const scalar alert =
-        scalar(def_.alert_distance) + 2 * (v_max + def_.gravity.norm() * dt) * dt;
+    const state_extent extent = check_state(dt);
+    const scalar alert = scalar(def_.alert_distance) + scalar(def_.alert_fraction) * extent.min_radius +
+                         2 * (extent.max_speed + def_.gravity.norm() * dt) * dt;
     integrator_type::predict(bodies_.position, bodies_.velocity, dt, theta, predicted_);
     detect(alert);
     if constexpr (solver_type::order::is_shuffled) {

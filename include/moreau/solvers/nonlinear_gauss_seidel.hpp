@@ -85,9 +85,11 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       const auto u = problem.local_velocity(c);
       const auto r0 = c.impulse;
       const auto r1 = contact::local_solution(c, u);
-      const auto wr0 = contact::delassus_times(c, r0);
-      const auto wr1 = contact::delassus_times(c, r1);
-      const auto dv = contact::delassus_times(c, decltype(r0)(r0 - r1));
+      // W = diag(w_n, w_t, w_t): Δv = W(r⁰ − r¹), Wr⁰, Wr¹ from one diagonal (2 divisions).
+      const auto w = contact::delassus_diagonal(c);
+      const auto wr0 = scale(w, r0);
+      const auto wr1 = scale(w, r1);
+      const auto dv = decltype(r0)(wr0 - wr1);
       const auto rbar = decltype(r0)((r0 + r1) / T(2));
       const double dvdv = double(square(dv));
       sum_dvdv += dvdv;
@@ -105,9 +107,9 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       normal_of(u_full) += c.bias;
       if constexpr (Record::has_tangent) {
         const T mu = c.tangent.friction;
-        vec3<T> w = r0 - u_full;
-        w[0] -= mu * std::hypot(u_full[1], u_full[2]);
-        const vec3<T> f = r0 - math::project_onto_cone(w, mu);
+        vec3<T> shifted = r0 - u_full;
+        shifted[0] -= mu * std::sqrt(u_full[1] * u_full[1] + u_full[2] * u_full[2]);
+        const vec3<T> f = r0 - math::project_onto_cone(shifted, mu);
         sum_f += double(f.squaredNorm());
       } else {
         const T f = r0 - std::max(T(0), r0 - u_full);
@@ -147,6 +149,9 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     }
   }
 
+  template <class V> static V scale(const V& w, const V& r) noexcept {
+    if constexpr (std::is_arithmetic_v<V>) return w * r; else return w.cwiseProduct(r);
+  }
   template <class V> static auto square(const V& v) noexcept {
     if constexpr (std::is_arithmetic_v<V>) return v * v; else return v.squaredNorm();
   }
