@@ -4,11 +4,14 @@
 // the value ("moreau::world::add_body: radius must be finite and > 0 (got -0.001)").
 #pragma once
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace moreau {
 
@@ -41,15 +44,20 @@ class error : public std::runtime_error {
 
 namespace detail {
 
+/// Shortest text that reads back to the same value (std::to_chars), e.g. 0.4, not 0.40000000000000002.
 template <class V>
 [[nodiscard]] std::string to_text(const V& value) {
-  std::ostringstream os;
-  os.precision(17);
-  if constexpr (requires { value.x(); value.y(); value.z(); })
-    os << '(' << value.x() << ", " << value.y() << ", " << value.z() << ')';
-  else
+  if constexpr (std::is_floating_point_v<V>) {
+    std::array<char, 64> buffer{};
+    const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
+    return std::string(buffer.data(), end);
+  } else if constexpr (requires { value.x(); value.y(); value.z(); }) {
+    return '(' + to_text(value.x()) + ", " + to_text(value.y()) + ", " + to_text(value.z()) + ')';
+  } else {
+    std::ostringstream os;
     os << value;
-  return os.str();
+    return os.str();
+  }
 }
 
 }  // namespace detail

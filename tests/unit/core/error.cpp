@@ -83,9 +83,13 @@ TEST_CASE("require_positive accepts small positive values", "[core][error]") {
   CHECK_NOTHROW(moreau::require_positive(std::numeric_limits<double>::denorm_min(), where, "radius"));
 }
 
-TEST_CASE("the offending value is printed with full precision", "[core][error]") {
+// Shortest round-trip text: exact (reads back to the same double) and readable.
+TEST_CASE("the offending value is printed exactly, in its shortest form", "[core][error]") {
   const moreau::error e = caught([] { moreau::require_positive(-0.1, where, "radius"); });
-  CHECK(e.value() == "-0.10000000000000001");
+  CHECK(e.value() == "-0.1");
+  CHECK(std::stod(e.value()) == -0.1);
+  const moreau::error tiny = caught([] { moreau::require_positive(-0.1 - 1e-17 * 3, where, "radius"); });
+  CHECK(std::stod(tiny.value()) == -0.1 - 1e-17 * 3);
 }
 
 TEST_CASE("require_in_range accepts the closed interval and refuses the rest", "[core][error]") {

@@ -50,7 +50,7 @@ template <ContactLaw Law> class material_table {
   [[nodiscard]] std::size_t size() const noexcept { return materials_.size(); }
 
   void check_index(std::uint32_t i) const {
-    require(i < size(), "moreau::world", "material index out of range (add_material first)", i);
+    require(i < size(), "moreau::world", "material index out of range; create materials with add_material", i);
   }
 
  private:

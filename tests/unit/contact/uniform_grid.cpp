@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include <moreau/contact/detection/uniform_grid.hpp>
+#include <moreau/core/random.hpp>
+
+using namespace moreau;
+
+// The broad phase may report extra pairs but must never miss one whose bounding spheres
+// come within the alert distance: checked against all N(N−1)/2 pairs on random
+// polydisperse clouds (diameter ratio 4), dense and sparse, with negative coordinates.
+TEST_CASE("uniform_grid candidates are a superset of the touching pairs", "[contact][broad_phase]") {
+  split_mix64 rng(42);
+  contact::uniform_grid grid;
+  for (const double extent : {0.004, 0.02, 0.2}) {
+    for (const double alert : {0.0, 1e-4}) {
+      const std::size_t n = 1500;
+      std::vector<vec3<double>> x(n);
+      std::vector<double> r(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        x[i] = {extent * (rng.uniform() - 0.5), extent * (rng.uniform() - 0.5), extent * (rng.uniform() - 0.3)};
+        r[i] = 1e-4 * (1.0 + 3.0 * rng.uniform());  // diameters in [0.2, 0.8] mm: ratio 4
+      }
+      grid.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), alert);
+      std::set<std::pair<std::uint32_t, std::uint32_t>> candidates;
+      std::size_t reported = 0;
+      grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+        REQUIRE(i < j);
+        candidates.insert({i, j});
+        ++reported;
+      });
+      CHECK(reported == candidates.size());  // each candidate once
+      std::size_t touching = 0, missed = 0;
+      for (std::uint32_t i = 0; i < n; ++i)
+        for (std::uint32_t j = i + 1; j < n; ++j)
+          if ((x[i] - x[j]).norm() <= r[i] + r[j] + alert) {
+            ++touching;
+            missed += candidates.count({i, j}) == 0;
+          }
+      CAPTURE(extent, alert, touching, candidates.size());
+      CHECK(missed == 0);
+      if (extent == 0.004) CHECK(touching > 1000);  // the dense cloud really has contacts
+    }
+  }
+}
+
+TEST_CASE("uniform_grid handles an empty set and a single body", "[contact][broad_phase]") {
+  contact::uniform_grid grid;
+  std::vector<vec3<double>> x;
+  std::vector<double> r;
+  grid.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), 0.0);
+  int calls = 0;
+  grid.for_each_candidate_pair([&](std::uint32_t, std::uint32_t) { ++calls; });
+  CHECK(calls == 0);
+  x.push_back({1e9, -1e9, 3});
+  r.push_back(1.0);
+  grid.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), 0.0);
+  grid.for_each_candidate_pair([&](std::uint32_t, std::uint32_t) { ++calls; });
+  CHECK(calls == 0);
+}
