@@ -33,3 +33,9 @@ endfunction()
 # The cases: one line each, moreau_add_fail_test(<file name without .cpp> "<regex>").
 # Group them by the header whose static_assert they pin.
 # ---------------------------------------------------------------------------------------------
+
+# scene/concepts.hpp: one sentence per slot and per cross-policy rule.
+moreau_add_fail_test(config_bad_contact_law "moreau::world: Config::contact_law must model moreau::ContactLaw")
+moreau_add_fail_test(config_bad_shape "Config::shapes must model moreau::Shape.*(support|has_support_map)")
+moreau_add_fail_test(config_bad_drag "moreau::world: Config::drag must model moreau::DragModel; use moreau::drag::none")
+moreau_add_fail_test(config_friction_without_rotation "a law with friction needs rotating bodies .spheres roll.")
