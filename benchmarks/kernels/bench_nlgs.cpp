@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// NLGS kernel cost on dense settled packings of N spheres (Coulomb μ = 0.3, rotation):
+// ns per contact per sweep (checks excluded) and sweeps to reach QM/16 1e-4 from the warm
+// start. One line per N:  bodies=… contacts=… ns_per_contact_sweep=… sweeps_to_1e-4=…
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "../common/dense_packing.hpp"
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> sizes{1000, 10000, 100000};
+  if (argc > 1) sizes = {std::size_t(std::atoll(argv[1]))};
+  const double r = 1e-3, dt = 1e-4;
+  for (const std::size_t n : sizes) {
+    moreau::world<moreau::defaults<double>> w{{.contact_law = {.friction = 0.3},
+                                               .solver = {.tolerance = 1e-4, .sweeps_per_check = 10, .max_checks = 100}}};
+    moreau::bench::fill_fcc_box(w, n, r);
+    for (int k = 0; k < 30; ++k) w.step(dt);  // settle the lattice into its contact network
+    // Fixed work: 50 sweeps then one check (tolerance unreachable), to time the sweep itself.
+    w.parameters().solver = {.tolerance = 1e-300, .sweeps_per_check = 50, .max_checks = 1};
+    double best_ns = 1e300;
+    std::size_t contacts = 0;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto& s = w.step(dt);
+      contacts = s.contacts;
+      const double ns = (s.solve_seconds - s.solver.check_seconds) * 1e9 / (50.0 * double(s.contacts));
+      best_ns = std::min(best_ns, ns);
+    }
+    // Sweeps to QM/16 1e-4 from the warm start, checked after every sweep.
+    w.parameters().solver = {.tolerance = 1e-4, .sweeps_per_check = 1, .max_checks = 10000};
+    const auto& s = w.step(dt);
+    std::printf("bodies=%zu contacts=%zu ns_per_contact_sweep=%.1f sweeps_to_1e-4=%d converged=%d\n", w.body_count(),
+                contacts, best_ns, s.solver.iterations, int(s.solver.converged));
+    std::fflush(stdout);
+  }
+}
