@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Fluid → particle forces.
+// Fluid → particle forces: contracts, still air, quadratic (Newton) and Stokes drag.
 #pragma once
 
 #include <moreau/drag/concepts.hpp>
+#include <moreau/drag/flow_fields.hpp>
 #include <moreau/drag/none.hpp>
+#include <moreau/drag/quadratic.hpp>
+#include <moreau/drag/stokes.hpp>

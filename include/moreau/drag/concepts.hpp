@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
-// Contract of a drag model (DESIGN.md §2, STYLE.md §5.2). With `enabled == false` the
-// whole drag pass is compiled out of the step. Models with drag arrive with issue #4.
+// Contracts of drag models and of the fluid they see (DESIGN.md §2, STYLE.md §5.2). With
+// `enabled == false` the drag pass is compiled out of the step.
 //
-// | Expression                                    | Semantics                                    |
-// |-----------------------------------------------|----------------------------------------------|
-// | `D::enabled`                                  | constexpr bool: is there a drag pass at all  |
-// | `D::parameters`                               | runtime numbers (an aggregate, SI units)     |
-// | `D::velocity_after(v, x, radius, density, dt, params)` | enabled only: v after Δt of drag alone [m/s] |
+// DragModel D:
+// | Expression                                                   | Semantics                        |
+// |--------------------------------------------------------------|----------------------------------|
+// | `D::enabled`                                                 | constexpr bool: is there a drag pass |
+// | `D::parameters`                                              | runtime numbers (aggregate, SI)  |
+// | `D::velocity_after(v, x, radius, mass, dt, params)`          | enabled only: the body velocity after Δt of drag alone, from v at position x [m/s]; exact or unconditionally stable, never overshooting the fluid velocity |
+// | `D::force(v, x, radius, mass, params)`                       | enabled only: the drag force at v [N] (for explicit integrators and reports) |
+// FlowField F: `F::velocity(x)` [m/s]; the default `quiescent` is still air.
+// All O(1), noexcept, finite for radius, mass > 0 and finite v.
 #pragma once
 
 #include <concepts>
@@ -22,9 +26,14 @@ template <class D> concept declares_enabled = requires {
 template <class D> concept integrates_drag =
     requires(const vec3<double>& v, double r, const typename D::parameters& p) {
       { D::velocity_after(v, v, r, r, r, p) } -> std::convertible_to<vec3<double>>;
+      { D::force(v, v, r, r, p) } -> std::convertible_to<vec3<double>>;
     };
 }  // namespace detail
 
 template <class D> concept DragModel = detail::declares_enabled<D> && (!D::enabled || detail::integrates_drag<D>);
+
+template <class F> concept FlowField = requires(const vec3<double>& x) {
+  { F::velocity(x) } -> std::convertible_to<vec3<double>>;
+};
 
 }  // namespace moreau

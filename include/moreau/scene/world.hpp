@@ -404,12 +404,22 @@ template <class Config> class world {
     return nullptr;
   }
 
-  // v_free = v + Δt g (+ drag), into the accumulators; slot N is the static wall body.
+  // v_free = D(v) + Δt g into the accumulators, D the drag model's exact one-step update
+  // (operator splitting; absent without drag). Slot N is the static wall body.
   void free_velocity(scalar dt) {
     const std::size_t n = bodies_.size();
     velocity_.resize(n + 1);
     const vec3<scalar> dv = dt * def_.gravity;
-    for (std::size_t i = 0; i < n; ++i) velocity_[i] = bodies_.velocity[i] + dv;
+    if constexpr (drag_type::enabled) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3<double> v = drag_type::velocity_after(
+            bodies_.velocity[i].template cast<double>(), bodies_.position[i].template cast<double>(),
+            double(bodies_.shape[i].radius), double(1 / bodies_.inverse_mass[i]), double(dt), def_.drag);
+        velocity_[i] = v.template cast<scalar>() + dv;
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) velocity_[i] = bodies_.velocity[i] + dv;
+    }
     velocity_[n].setZero();
     if constexpr (record_type::has_levers) {
       spin_.resize(n + 1);
