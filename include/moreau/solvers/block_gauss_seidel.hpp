@@ -6,19 +6,23 @@
 // with a general 3×3 W_αα (polyhedra, FCLIB problems), then r_α ← ω r_new + (1−ω) r_α.
 //
 // Design: the local solver (solve_one_contact) is chosen per contact.
-//   * W_αα diagonal-isotropic, diag(w_n, w_t, w_t) (spheres): the exact closed form of
+//   * W_αα diagonal-isotropic, diag(w_n, w_t, w_t) to 1e-12 (spheres): the exact closed form of
 //     MODEL.md §4.3 (r_n = [−b_n/w_n]⁺, r_T = −b_T/w_t clipped radially to μ r_n).
 //   * otherwise, by default, semi-smooth Newton on the Alart–Curnier function (Alart &
 //     Curnier 1991; Siconos fc3d_AlartCurnier): Φ(r) = r − P(r − ρ ⊙ (W r + b)) with the
 //     normal part projected on R⁺ and the tangent part on the disc of radius μ[r_n − ρ_n u_n]⁺,
 //     ρ_n = 1/W_nn, ρ_t = 2/(W_tt + W_ss). Newton converges quadratically from the warm start
 //     (the contact's previous impulse), so late sweeps cost one or two 3×3 LU solves per contact.
-//     An Armijo backtracking line search on ½‖Φ‖² globalises it; if the Jacobian is singular
-//     or the search fails, the projected fixed point below takes over from Newton's iterate.
-//   * local_method::projected_fixed_point (or the fallback): r ← Π_Kμ(r − ρ û(r)), û the
+//     An Armijo backtracking line search on ½‖Φ‖² globalises it.
+//   * fallback, when the chosen method does not converge (singular Jacobian, failed line
+//     search; a few % of random ill-conditioned blocks with μ ≳ 1): exact case enumeration
+//     (take-off, sticking r = −W⁻¹b, sliding by bracketing a scalar equation in the slip angle
+//     θ), the root nearest the start polished by Newton.
+//   * local_method::projected_fixed_point: r ← Π_Kμ(r − ρ û(r)), û the
 //     De Saxcé modified velocity, with one scalar ρ = 2/(λ_min + λ_max) of sym(W_αα) (a
 //     per-component ρ_i = 1/W_ii would change the cone unless ρ_t = ρ_n), halved whenever the
-//     step grows. Linear convergence, rate ≈ (λ_max − λ_min)/(λ_max + λ_min): robust, slower.
+//     step grows. No linear solves, but linear convergence, rate ≈ (λ_max − λ_min)/(λ_max + λ_min),
+//     and it stalls more often than Newton on ill-conditioned blocks (then the fallback runs).
 // Why Newton first: with rate ~0.5 per fixed-point iteration for a sphere-like W_αα, the
 // fixed point needs ~50 iterations per contact per sweep to reach 1e-14, Newton ~3.
 //
@@ -62,8 +66,10 @@ enum class local_method {
 struct local_solve_settings {
   local_method method = local_method::alart_curnier_newton;  ///< see the file header [-]
   double tolerance = 1e-14;  ///< relative residual ‖Φ‖ / max(‖r‖, ‖ρ b‖); smaller = more local iterations [-]
-  int max_iterations = 30;   ///< Newton iteration cap; the fixed point gets 20× as many [-]
-  bool enable_exact_isotropic = true;  ///< closed form when W_αα = diag(w_n, w_t, w_t) (to 1e-14) [-]
+  int max_iterations = 30;   ///< Newton iteration cap (also of the polish); the fixed point gets 20× as many [-]
+  /// Closed form when W_αα = diag(w_n, w_t, w_t) to 1e-12 relative: exact and cheapest, but it
+  /// solves that isotropic block, so turn it off for natural-map targets below ~1e-12 [-]
+  bool enable_exact_isotropic = true;
 };
 
 /// What one contact's local solve returns.
@@ -75,9 +81,10 @@ struct local_solve_result {
 
 namespace detail {
 
-/// W_αα = diag(w_n, w_t, w_t) up to 1e-14 of its largest diagonal entry.
+/// W_αα = diag(w_n, w_t, w_t) up to 1e-12 of its largest diagonal entry (assembled sphere
+/// blocks carry round-off of ~1e-14 relative off the diagonal).
 [[nodiscard]] inline bool is_diagonal_isotropic(const Eigen::Matrix3d& w) noexcept {
-  const double eps = 1e-14 * w.diagonal().cwiseAbs().maxCoeff();
+  const double eps = 1e-12 * w.diagonal().cwiseAbs().maxCoeff();
   const double off = std::max({std::abs(w(0, 1)), std::abs(w(0, 2)), std::abs(w(1, 0)), std::abs(w(1, 2)),
                                std::abs(w(2, 0)), std::abs(w(2, 1))});
   return off <= eps && std::abs(w(1, 1) - w(2, 2)) <= eps && w(1, 1) > 0;
@@ -155,83 +162,198 @@ inline Eigen::Vector3d alart_curnier(const Eigen::Matrix3d& w, const Eigen::Vect
   return natural_map_residual(r, w * r + b, mu).norm();
 }
 
-}  // namespace detail
-
-/// Solves the one-contact problem K_μ ∋ r ⟂ W r + b + μ‖(W r + b)_T‖e_N ∈ K_μ* from `start`
-/// (see the file header for the methods). `w` must have w(0, 0) > 0; b [m/s], r [N s].
-[[nodiscard]] inline local_solve_result solve_one_contact(const Eigen::Matrix3d& w, const Eigen::Vector3d& b, double mu,
-                                                          const Eigen::Vector3d& start,
-                                                          const local_solve_settings& settings) noexcept {
-  local_solve_result result;
-  if (settings.enable_exact_isotropic && detail::is_diagonal_isotropic(w)) {
-    result.reaction = detail::exact_isotropic_solution(1 / w(0, 0), 1 / w(1, 1), b, mu);
-    result.converged = true;
-    return result;
+/// Scalings and the stopping test shared by the local methods.
+struct local_scaling {
+  double rho_n;      ///< 1/W_nn [kg]
+  double rho_t;      ///< 2/(W_tt + W_ss) [kg]
+  double b_scale;    ///< ‖(ρ_n b_n, ρ_t b_T)‖ [N s]
+  double tolerance;  ///< relative [-]
+  /// Converged when ‖Φ‖ ≤ tol · max(‖r‖, ‖ρ b‖).
+  [[nodiscard]] double threshold(const Eigen::Vector3d& r) const noexcept {
+    return tolerance * std::max({r.norm(), b_scale, std::numeric_limits<double>::min()});
   }
-  const double rho_n = 1 / w(0, 0);
+};
+
+[[nodiscard]] inline local_scaling make_scaling(const Eigen::Matrix3d& w, const Eigen::Vector3d& b,
+                                                double tolerance) noexcept {
+  local_scaling s;
+  s.rho_n = 1 / w(0, 0);
   const double tangent_trace = w(1, 1) + w(2, 2);
-  const double rho_t = tangent_trace > 0 ? 2 / tangent_trace : rho_n;
-  const Eigen::Vector3d rho_b(rho_n * b[0], rho_t * b[1], rho_t * b[2]);
-  const double b_scale = rho_b.norm();
-  const auto threshold = [&](const Eigen::Vector3d& r) {
-    return settings.tolerance * std::max({r.norm(), b_scale, std::numeric_limits<double>::min()});
-  };
+  s.rho_t = tangent_trace > 0 ? 2 / tangent_trace : s.rho_n;
+  s.b_scale = Eigen::Vector3d(s.rho_n * b[0], s.rho_t * b[1], s.rho_t * b[2]).norm();
+  s.tolerance = tolerance;
+  return s;
+}
 
-  Eigen::Vector3d r = start;
-  if (settings.method == local_method::alart_curnier_newton) {
-    Eigen::Matrix3d jacobian;
-    for (int it = 0; it < settings.max_iterations; ++it) {
-      const Eigen::Vector3d phi = detail::alart_curnier(w, b, mu, rho_n, rho_t, r, &jacobian);
-      const double psi = phi.squaredNorm();
-      if (std::sqrt(psi) <= threshold(r)) {
-        result.reaction = r;
-        result.converged = true;
-        return result;
-      }
-      ++result.iterations;
-      const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jacobian);
-      // A (near-)singular Jacobian: leave Newton to the fixed point below.
-      if (!(std::abs(lu.determinant()) > 1e-14 * std::max(1.0, jacobian.cwiseAbs().maxCoeff()))) break;
-      const Eigen::Vector3d step = lu.solve(-phi);
-      // Armijo: along a Newton direction d(½‖Φ‖²)/dα = −‖Φ‖², so accept ‖Φ(r + α step)‖² ≤ (1 − 1e-4 α)‖Φ(r)‖².
-      double alpha = 1;
-      bool accepted = false;
-      for (int k = 0; k < 30 && !accepted; ++k, alpha /= 2) {
-        const Eigen::Vector3d trial = r + alpha * step;
-        if (detail::alart_curnier(w, b, mu, rho_n, rho_t, trial, nullptr).squaredNorm() <= (1 - 1e-4 * alpha) * psi) {
-          r = trial;
-          accepted = true;
-        }
-      }
-      if (!accepted) break;
+/// Semi-smooth Newton on the Alart–Curnier function from `result.reaction`, in place.
+inline void alart_curnier_newton(const Eigen::Matrix3d& w, const Eigen::Vector3d& b, double mu,
+                                 const local_scaling& sc, int max_iterations, local_solve_result& result) noexcept {
+  Eigen::Vector3d& r = result.reaction;
+  Eigen::Matrix3d jacobian;
+  for (int it = 0; it < max_iterations; ++it) {
+    const Eigen::Vector3d phi = alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, r, &jacobian);
+    const double psi = phi.squaredNorm();
+    if (std::sqrt(psi) <= sc.threshold(r)) {
+      result.converged = true;
+      return;
     }
+    ++result.iterations;
+    const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jacobian);
+    // Φ and its Jacobian are dimensionless-scaled (ρ W ~ 1): a tiny determinant is singular.
+    if (!(std::abs(lu.determinant()) > 1e-14 * std::max(1.0, jacobian.cwiseAbs().maxCoeff()))) return;
+    const Eigen::Vector3d step = lu.solve(-phi);
+    // Armijo: along a Newton direction d(‖Φ‖²)/dα = −2‖Φ‖², so accept ‖Φ(r + α step)‖² ≤ (1 − 1e-4 α)‖Φ(r)‖².
+    double alpha = 1;
+    bool accepted = false;
+    for (int k = 0; k < 30 && !accepted; ++k, alpha /= 2) {
+      const Eigen::Vector3d trial = r + alpha * step;
+      if (alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, trial, nullptr).squaredNorm() <= (1 - 1e-4 * alpha) * psi) {
+        r = trial;
+        accepted = true;
+      }
+    }
+    if (!accepted) return;
   }
+  result.converged = alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, r, nullptr).norm() <= sc.threshold(r);
+}
 
-  // Projected fixed point, from Newton's best iterate (or from the start).
-  const Eigen::Vector3d newton_reaction = r;
+/// De Saxcé projected fixed point from `result.reaction`, in place: one scalar
+/// ρ = 2/(λ_min + λ_max) of sym(W), halved whenever the step grows.
+inline void projected_fixed_point(const Eigen::Matrix3d& w, const Eigen::Vector3d& b, double mu,
+                                  const local_scaling& sc, int max_iterations, local_solve_result& result) noexcept {
+  Eigen::Vector3d& r = result.reaction;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (w + w.transpose()), Eigen::EigenvaluesOnly);
   const double lambda_min = eigen.eigenvalues()[0], lambda_max = eigen.eigenvalues()[2];
   const double rho0 = lambda_min > 0 ? 2 / (lambda_min + lambda_max) : 1 / std::max(lambda_max, w(0, 0));
   double rho = rho0;
   double previous_step = std::numeric_limits<double>::infinity();
   r = math::project_onto_cone<double>(r, mu);
-  for (int it = 0; it < 20 * settings.max_iterations; ++it) {
+  for (int it = 0; it < max_iterations; ++it) {
     ++result.iterations;
-    const Eigen::Vector3d next = detail::projected_step(w, b, mu, rho, r);
+    const Eigen::Vector3d next = projected_step(w, b, mu, rho, r);
     const double step = (next - r).norm();
     r = next;
-    if (step <= (rho / rho0) * threshold(r)) {
+    // step ≈ ρ‖û-residual‖: compare with the threshold at the scale of ρ_n, ρ_t.
+    if (step <= (rho / rho0) * sc.threshold(r)) {
       result.converged = true;
-      break;
+      return;
     }
     if (step > previous_step && rho > 1e-3 * rho0) rho /= 2;
     previous_step = step;
   }
-  // Keep whichever candidate satisfies the law better.
-  if (!result.converged && settings.method == local_method::alart_curnier_newton &&
-      detail::local_residual(w, b, mu, newton_reaction) < detail::local_residual(w, b, mu, r))
-    r = newton_reaction;
-  result.reaction = r;
+}
+
+/// Exact case enumeration of the one-contact Coulomb problem (the fallback). Every solution
+/// is one of: take-off r = 0 (needs b_n ≥ 0); sticking r = −W⁻¹b inside K_μ (u = 0); or
+/// sliding r = r_n d(θ), d = (1, μ cos θ, μ sin θ), t(θ) = (cos θ, sin θ), with u_n = 0 and
+/// u_T = −λ t(θ), λ ≥ 0. The normal row gives r_n = −b_n/(W d)_n; multiplied by (W d)_n, the
+/// tangent condition u_T × t = 0 becomes the pole-free trigonometric polynomial of degree 2
+///   G(θ) = ((W d)_n b_T − b_n (W d)_T) × t(θ)      (at most 4 roots),
+/// bracketed on 96 samples of [0, 2π) and bisected; a root is kept when r_n > 0 and λ ≥ 0.
+/// Returns the valid candidate nearest to `start` (GS continuity), or false if none.
+inline bool enumerate_cases(const Eigen::Matrix3d& w, const Eigen::Vector3d& b, double mu,
+                            const Eigen::Vector3d& start, Eigen::Vector3d& out) noexcept {
+  bool found = false;
+  double best = std::numeric_limits<double>::infinity();
+  const auto offer = [&](const Eigen::Vector3d& r) {
+    const double d = (r - start).norm();
+    if (d < best) {
+      best = d;
+      out = r;
+      found = true;
+    }
+  };
+  if (b[0] >= 0) offer(Eigen::Vector3d::Zero());
+  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(w);
+  if (std::abs(lu.determinant()) > 1e-14 * std::pow(w.cwiseAbs().maxCoeff(), 3)) {
+    const Eigen::Vector3d r = lu.solve(-b);
+    if (r[0] >= 0 && std::hypot(r[1], r[2]) <= mu * r[0]) offer(r);
+  }
+  if (mu <= 0) return found;
+  // G(θ) and, for the validity test, (W d)_n and (W d)_n u_T·t.
+  struct sliding {
+    double g, wd_n, scaled_ut_dot_t;
+  };
+  const auto evaluate = [&](double theta) {
+    const double c = std::cos(theta), s = std::sin(theta);
+    const Eigen::Vector3d wd = w * Eigen::Vector3d(1, mu * c, mu * s);
+    const Eigen::Vector2d scaled_ut = wd[0] * b.tail<2>() - b[0] * wd.tail<2>();
+    return sliding{scaled_ut[0] * s - scaled_ut[1] * c, wd[0], scaled_ut[0] * c + scaled_ut[1] * s};
+  };
+  constexpr int samples = 96;
+  const double two_pi = 2 * math::pi<double>;
+  double theta0 = 0;
+  sliding v0 = evaluate(theta0);
+  for (int k = 1; k <= samples; ++k) {
+    const double theta1 = two_pi * k / samples;
+    const sliding v1 = evaluate(theta1);
+    if (v0.g == 0 || (v0.g < 0) != (v1.g < 0)) {
+      double lo = theta0, hi = theta1, glo = v0.g;
+      for (int it = 0; it < 60 && glo != 0; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const double gm = evaluate(mid).g;
+        if ((gm < 0) == (glo < 0)) {
+          lo = mid;
+          glo = gm;
+        } else {
+          hi = mid;
+        }
+      }
+      const sliding root = evaluate(lo);
+      // r_n = −b_n/(W d)_n > 0 and λ = −u_T·t = −(scaled u_T·t)/(W d)_n ≥ 0.
+      if (root.wd_n != 0) {
+        const double rn = -b[0] / root.wd_n;
+        const double lambda = -root.scaled_ut_dot_t / root.wd_n;
+        if (rn > 0 && lambda >= 0) offer(rn * Eigen::Vector3d(1, mu * std::cos(lo), mu * std::sin(lo)));
+      }
+    }
+    theta0 = theta1;
+    v0 = v1;
+  }
+  return found;
+}
+
+}  // namespace detail
+
+/// Solves the one-contact problem K_μ ∋ r ⟂ W r + b + μ‖(W r + b)_T‖e_N ∈ K_μ* from `start`
+/// (see the file header for the methods). `w` must have w(0, 0) > 0; b [m/s], r [N s].
+/// μ = 0 and diagonal-isotropic W have closed forms; otherwise the chosen method runs and,
+/// when it does not converge, the exact case enumeration (polished by Newton) takes over.
+[[nodiscard]] inline local_solve_result solve_one_contact(const Eigen::Matrix3d& w, const Eigen::Vector3d& b, double mu,
+                                                          const Eigen::Vector3d& start,
+                                                          const local_solve_settings& settings) noexcept {
+  local_solve_result result;
+  result.converged = true;
+  if (settings.enable_exact_isotropic && detail::is_diagonal_isotropic(w)) {
+    result.reaction = detail::exact_isotropic_solution(1 / w(0, 0), 1 / w(1, 1), b, mu);
+    return result;
+  }
+  if (mu == 0) {  // frictionless: r_T = 0, r_n = [−b_n/W_nn]⁺ whatever the coupling
+    result.reaction = {std::max(0.0, -b[0] / w(0, 0)), 0, 0};
+    return result;
+  }
+  result.converged = false;
+  const detail::local_scaling sc = detail::make_scaling(w, b, settings.tolerance);
+  result.reaction = start;
+  if (settings.method == local_method::alart_curnier_newton)
+    detail::alart_curnier_newton(w, b, mu, sc, settings.max_iterations, result);
+  else
+    detail::projected_fixed_point(w, b, mu, sc, 20 * settings.max_iterations, result);
+  if (result.converged) return result;
+
+  // Fallback: the exact enumeration, polished by Newton; keep the better of the two.
+  const Eigen::Vector3d first_try = result.reaction;
+  Eigen::Vector3d candidate;
+  if (detail::enumerate_cases(w, b, mu, start, candidate)) {
+    result.reaction = candidate;
+    detail::alart_curnier_newton(w, b, mu, sc, settings.max_iterations, result);
+    // The enumeration's root is exact to bisection accuracy even if the polish stalls.
+    if (!result.converged)
+      result.converged = detail::local_residual(w, b, mu, result.reaction) <=
+                         1e3 * settings.tolerance * std::max(result.reaction.norm() * w.cwiseAbs().maxCoeff(), b.norm());
+  }
+  if (!result.converged && detail::local_residual(w, b, mu, first_try) < detail::local_residual(w, b, mu, result.reaction))
+    result.reaction = first_try;
   return result;
 }
 

@@ -151,6 +151,31 @@ TEST_CASE("diagonal isotropic W: general local solvers agree with the exact sphe
   }
 }
 
+// Random one-contact problems with rotated, ill-conditioned SPD blocks (condition up to 1e3)
+// and μ up to 2: Newton with its exact case-enumeration fallback always converges, the
+// enumeration alone also returns a point satisfying the law, and the result obeys the
+// Coulomb law directly (r ∈ K, û ∈ K*, r·û = 0).
+TEST_CASE("one-contact solver on ill-conditioned coupled blocks", "[solvers][block_gauss_seidel]") {
+  split_mix64 rng(41);
+  for (int k = 0; k < 3000; ++k) {
+    Eigen::Matrix3d a;
+    for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = rng.uniform() - 0.5;
+    const Eigen::Matrix3d rotation = Eigen::HouseholderQR<Eigen::Matrix3d>(a).householderQ();
+    const Eigen::Vector3d eigenvalues(1, std::pow(1e3, rng.uniform()), std::pow(1e3, rng.uniform()));
+    const Eigen::Matrix3d w = rotation * eigenvalues.asDiagonal() * rotation.transpose();
+    const Eigen::Vector3d b = Eigen::Vector3d(2 * rng.uniform() - 1.5, 2 * rng.uniform() - 1, 2 * rng.uniform() - 1);
+    const double mu = 2 * rng.uniform();
+    const Eigen::Vector3d start(rng.uniform(), rng.uniform() - 0.5, rng.uniform() - 0.5);
+    const auto result = solvers::solve_one_contact(w, b, mu, start, {});
+    CHECK(result.converged);
+    const local_problem p = make_problem(w, b, Eigen::VectorXd::Constant(1, mu));
+    check_complementarity(p, result.reaction, 1e-9 * w.norm() * std::max(1.0, result.reaction.squaredNorm()));
+    Eigen::Vector3d enumerated;
+    REQUIRE(solvers::detail::enumerate_cases(w, b, mu, start, enumerated));
+    CHECK(solvers::detail::local_residual(w, b, mu, enumerated) <= 1e-9 * w.norm() * std::max(1.0, enumerated.norm()));
+  }
+}
+
 namespace {
 
 // A small pile of rotating spheres (three spheres on a wall and on each other), as the
