@@ -3,4 +3,5 @@
 #pragma once
 
 #include <moreau/integrators/concepts.hpp>
+#include <moreau/integrators/explicit_integrators.hpp>
 #include <moreau/integrators/moreau_jean.hpp>

@@ -6,3 +6,4 @@
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/convergence.hpp>
 #include <moreau/solvers/nonlinear_gauss_seidel.hpp>
+#include <moreau/solvers/projected_jacobi.hpp>

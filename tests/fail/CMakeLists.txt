@@ -39,3 +39,5 @@ moreau_add_fail_test(config_bad_contact_law "moreau::world: Config::contact_law 
 moreau_add_fail_test(config_bad_shape "Config::shapes must model moreau::Shape.*(support|has_support_map)")
 moreau_add_fail_test(config_bad_drag "moreau::world: Config::drag must model moreau::DragModel; use moreau::drag::none")
 moreau_add_fail_test(config_friction_without_rotation "a law with friction needs rotating bodies .spheres roll.")
+moreau_add_fail_test(config_compliant_with_moreau_jean "an event-capturing integrator .moreau_jean. needs a non-smooth contact law")
+moreau_add_fail_test(config_nonsmooth_with_explicit "an explicit integrator .symplectic_euler, velocity_verlet. needs a compliant contact law")

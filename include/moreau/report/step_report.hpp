@@ -16,10 +16,12 @@ struct step_report {
   double max_interpenetration = 0;    ///< max over contacts of max(0, −g_end)/r_local at step end [-]
   double mean_interpenetration = 0;   ///< mean over contacts of the same ratio [-]
   double detection_seconds = 0;       ///< prediction + broad + narrow phase + warm-start matching [s]
-  double free_velocity_seconds = 0;   ///< external forces and assembly of the local problem [s]
+  double free_velocity_seconds = 0;   ///< external forces and assembly of the local problem; explicit integrators: forces and kicks/drifts [s]
   double solve_seconds = 0;           ///< contact solver, checks included [s]
   double update_seconds = 0;          ///< velocity/position/orientation update [s]
   double observer_seconds = 0;        ///< observers called by moreau::integrate [s]
+  double critical_time_step = 0;      ///< explicit integrators: stability limit of this step, 0 for NSCD [s]
+  bool above_critical_step = false;   ///< explicit integrators: Δt exceeded the critical step (warn mode)
 
   [[nodiscard]] double total_seconds() const noexcept {
     return detection_seconds + free_velocity_seconds + solve_seconds + update_seconds + observer_seconds;

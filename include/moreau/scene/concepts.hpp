@@ -59,6 +59,12 @@ template <class C> consteval bool check_config() {
                   "moreau::world: an event-capturing integrator (moreau_jean) needs a non-smooth contact law; use "
                   "contact::signorini_coulomb or contact::frictionless, or an explicit integrator for compliant laws");
   }
+  if constexpr (Integrator<typename C::integrator> && ContactLaw<typename C::contact_law>) {
+    static_assert(C::integrator::category != integrator_category::explicit_force ||
+                      CompliantLaw<typename C::contact_law>,
+                  "moreau::world: an explicit integrator (symplectic_euler, velocity_verlet) needs a compliant contact "
+                  "law; use contact::hertz_mindlin or contact::linear_spring_dashpot, or moreau_jean for non-smooth laws");
+  }
   if constexpr (Kinematics<typename C::kinematics> && is_shape_set_v<typename C::shapes>) {
     static_assert(all_isotropic<typename C::shapes>::value || C::kinematics::has_rotation,
                   "moreau::world: non-spherical shapes must rotate; use moreau::rigid_body");

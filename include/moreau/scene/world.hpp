@@ -27,6 +27,7 @@
 #include <moreau/boundaries/cylinder.hpp>
 #include <moreau/boundaries/plane.hpp>
 #include <moreau/contact/contact_problem.hpp>
+#include <moreau/contact/compliant_record.hpp>
 #include <moreau/contact/contact_record.hpp>
 #include <moreau/contact/detection/sphere_contacts.hpp>
 #include <moreau/contact/laws/material_table.hpp>
@@ -82,7 +83,9 @@ template <class Config> class world {
   using broad_phase_type = typename Config::broad_phase;
   using store_type = body_store<shape_type, kinematics>;
   static constexpr bool has_rotation = kinematics::has_rotation;
-  using record_type = contact::contact_record<scalar, law::impulse_dim, has_rotation>;
+  static constexpr bool is_compliant = law::family == law_family::compliant;
+  using record_type = std::conditional_t<is_compliant, contact::compliant_record<scalar>,
+                                         contact::contact_record<scalar, law::impulse_dim, has_rotation>>;
   using impulse_type = typename record_type::impulse_type;
   using plane_type = boundaries::plane<scalar>;
   using cylinder_type = boundaries::cylinder<scalar>;
@@ -132,6 +135,7 @@ template <class Config> class world {
     require_material(material);
     planes_.push_back(wall.normalized());
     plane_material_.push_back(material);
+    plane_enabled_.push_back(true);
     return {wall_handle::kind::plane, static_cast<std::uint32_t>(planes_.size() - 1)};
   }
 
@@ -142,7 +146,26 @@ template <class Config> class world {
     for (std::size_t i = 0; i < bodies_.size(); ++i) check_fits(c, bodies_.position[i], bodies_.shape[i].radius);
     cylinders_.push_back(c);
     cylinder_material_.push_back(material);
+    cylinder_enabled_.push_back(true);
     return {wall_handle::kind::cylinder, static_cast<std::uint32_t>(cylinders_.size() - 1)};
+  }
+
+  /// Switches a wall on or off (the jet removes its temporary floor); handles stay valid.
+  void set_wall_enabled(wall_handle w, bool enabled) {
+    auto& flags = w.type == wall_handle::kind::plane ? plane_enabled_ : cylinder_enabled_;
+    require(w.index < flags.size(), "moreau::world::set_wall_enabled", "no such wall", w.index);
+    flags[w.index] = enabled;
+  }
+
+  /// Changes the material of body `slot`; its mass and inertia follow the new density.
+  void set_body_material(std::size_t slot, std::uint32_t material) {
+    require(slot < bodies_.size(), "moreau::world::set_body_material", "no such body slot", slot);
+    require_material(material);
+    const scalar mass = scalar(materials_[material].density) * bodies_.shape[slot].volume();
+    bodies_.material[slot] = material;
+    bodies_.inverse_mass[slot] = 1 / mass;
+    if constexpr (has_rotation) bodies_.inverse_inertia[slot] = 1 / (mass * bodies_.shape[slot].unit_inertia_scalar());
+    bodies_changed();
   }
 
   /// Adds a sphere; mass and inertia follow from its radius and its material's density.
@@ -161,6 +184,7 @@ template <class Config> class world {
     const std::uint64_t identity = next_id_++;
     bodies_.push_back(shape, state.position, state.velocity, state.angular_velocity, mass,
                       mass * shape.unit_inertia_scalar(), state.material, identity);
+    bodies_changed();
     return identity;
   }
 
@@ -169,6 +193,7 @@ template <class Config> class world {
   template <class Keep> std::size_t remove_bodies_if_not(Keep&& keep) {
     const std::size_t removed = bodies_.compact(keep, new_slot_);
     if (removed == 0) return 0;
+    bodies_changed();
     std::size_t w = 0;
     for (std::size_t k = 0; k < previous_.size(); ++k) {
       previous_contact p = previous_[k];
@@ -188,12 +213,22 @@ template <class Config> class world {
     return removed;
   }
 
+  /// Tell the world that body states were edited through bodies(): explicit integrators then
+  /// recompute forces, and the energy monitor takes the new energy as its reference.
+  void bodies_changed() noexcept {
+    forces_valid_ = false;
+    energy_reference_set_ = false;
+  }
+
   // ---- stepping ---------------------------------------------------------------------
 
   /// Advances the world by dt [s] and returns the step's report.
   const step_report& step(scalar dt) {
     require_positive(dt, "moreau::world::step", "dt");
-    if constexpr (integrator_type::category == integrator_category::event_capturing) step_moreau_jean(dt);
+    if constexpr (integrator_type::category == integrator_category::event_capturing)
+      step_moreau_jean(dt);
+    else
+      step_explicit(dt);
     time_ += double(dt);
     ++step_count_;
     return report_;
@@ -226,12 +261,15 @@ template <class Config> class world {
     const std::uint32_t key = wall_key(w);
     for (std::size_t k = 0; k < records_.size(); ++k)
       if (info_[k].partner == key) f += world_impulse(records_[k]);
+    if constexpr (is_compliant) return f;
     return last_dt_ > 0 ? vec3<scalar>(f / last_dt_) : f;
   }
 
-  /// Impulse of contact k on its body a, world frame [N s].
+  /// Impulse of contact k on its body a, world frame [N s] (compliant laws: the force [N]).
   [[nodiscard]] static vec3<scalar> world_impulse(const record_type& c) noexcept {
-    if constexpr (record_type::has_tangent)
+    if constexpr (is_compliant)
+      return c.force;
+    else if constexpr (record_type::has_tangent)
       return c.impulse[0] * c.normal + c.impulse[1] * c.tangent.t + c.impulse[2] * c.tangent.s;
     else
       return c.impulse * c.normal;
@@ -256,11 +294,19 @@ template <class Config> class world {
   }
 
  private:
+  // What a contact remembers from one step to the next: the impulse and tangent (warm start),
+  // or the tangential history of a compliant law.
+  struct nonsmooth_memory {
+    impulse_type impulse;
+    MOREAU_NO_UNIQUE_ADDRESS present_if<record_type::has_tangent, vec3<scalar>, contact::detail::tangent_tag> t;
+  };
+  struct compliant_memory {
+    vec3<double> tangential_history;
+  };
   struct previous_contact {
     std::uint32_t a;
     std::uint32_t partner;
-    impulse_type impulse;
-    MOREAU_NO_UNIQUE_ADDRESS present_if<record_type::has_tangent, vec3<scalar>, contact::detail::tangent_tag> t;
+    std::conditional_t<is_compliant, compliant_memory, nonsmooth_memory> memory;
   };
   struct detected_contact {
     std::uint32_t a;
@@ -328,7 +374,7 @@ template <class Config> class world {
     const scalar alert = scalar(def_.alert_distance) + scalar(def_.alert_fraction) * extent.min_radius +
                          2 * (extent.max_speed + def_.gravity.norm() * dt) * dt;
     integrator_type::predict(bodies_.position, bodies_.velocity, dt, theta, predicted_);
-    detect(alert);
+    detect(predicted_, alert);
     if constexpr (solver_type::order::is_shuffled) {
       split_mix64 rng(def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (step_count_ + 1)));
       moreau::shuffle(detected_.begin(), detected_.size(), rng);
@@ -366,23 +412,25 @@ template <class Config> class world {
     report_.update_seconds = seconds_since(t_update);
   }
 
-  void detect(scalar alert) {
+  // Broad + narrow phase at the configuration x (q_m for Moreau–Jean, q for explicit steps).
+  void detect(const std::vector<vec3<scalar>>& x, scalar alert) {
     detected_.clear();
     const std::size_t n = bodies_.size();
     radii_.resize(n);
     for (std::size_t i = 0; i < n; ++i) radii_[i] = bodies_.shape[i].radius;
-    broad_phase_.rebuild(std::span<const vec3<scalar>>(predicted_), std::span<const scalar>(radii_), alert);
+    broad_phase_.rebuild(std::span<const vec3<scalar>>(x), std::span<const scalar>(radii_), alert);
     broad_phase_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-      if (auto g = contact::collide_spheres(predicted_[i], radii_[i], predicted_[j], radii_[j], alert))
-        detected_.push_back({i, j, *g});
+      if (auto g = contact::collide_spheres(x[i], radii_[i], x[j], radii_[j], alert)) detected_.push_back({i, j, *g});
     });
     for (std::uint32_t i = 0; i < n; ++i) {
       for (std::uint32_t w = 0; w < planes_.size(); ++w)
-        if (auto g = contact::collide_sphere_wall(predicted_[i], radii_[i], planes_[w], alert))
-          detected_.push_back({i, wall_bit | w, *g});
+        if (plane_enabled_[w])
+          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], planes_[w], alert))
+            detected_.push_back({i, wall_bit | w, *g});
       for (std::uint32_t w = 0; w < cylinders_.size(); ++w)
-        if (auto g = contact::collide_sphere_wall(predicted_[i], radii_[i], cylinders_[w], alert))
-          detected_.push_back({i, wall_bit | cylinder_bit | w, *g});
+        if (cylinder_enabled_[w])
+          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], cylinders_[w], alert))
+            detected_.push_back({i, wall_bit | cylinder_bit | w, *g});
     }
   }
 
@@ -462,7 +510,7 @@ template <class Config> class world {
       if constexpr (record_type::has_tangent) {
         // Keep last step's tangent, re-orthogonalised to the new normal: the frame and
         // so the warm-start impulse stay continuous for a persistent contact.
-        vec3<scalar> t = prev ? vec3<scalar>(prev->t - prev->t.dot(g.normal) * g.normal) : vec3<scalar>::Zero();
+        vec3<scalar> t = prev ? vec3<scalar>(prev->memory.t - prev->memory.t.dot(g.normal) * g.normal) : vec3<scalar>::Zero();
         const scalar tn = t.norm();
         t = tn > scalar(1e-6) ? vec3<scalar>(t / tn) : math::any_orthogonal_unit(g.normal);
         c.tangent.t = t;
@@ -476,9 +524,9 @@ template <class Config> class world {
           w_t += g.lever_a * g.lever_a * ia + g.lever_b * g.lever_b * ib;
         }
         c.tangent.inverse_w_t = scalar(1) / w_t;
-        c.impulse = prev ? prev->impulse : impulse_type::Zero();
+        c.impulse = prev ? prev->memory.impulse : impulse_type::Zero();
       } else {
-        c.impulse = prev ? prev->impulse : scalar(0);
+        c.impulse = prev ? prev->memory.impulse : scalar(0);
       }
       records_.push_back(c);
       const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);
@@ -495,7 +543,7 @@ template <class Config> class world {
   }
 
   // g_end ≈ g_m + θΔt u_n,i+1: the first-order gap at the end of the step.
-  void measure_interpenetration(const contact::contact_problem<record_type>& problem, scalar dt, scalar theta) {
+  template <class Problem> void measure_interpenetration(const Problem& problem, scalar dt, scalar theta) {
     double max_ratio = 0, sum_ratio = 0;
     for (std::size_t k = 0; k < records_.size(); ++k) {
       const auto u = problem.local_velocity(records_[k]);
@@ -510,13 +558,172 @@ template <class Config> class world {
     report_.mean_interpenetration = records_.empty() ? 0.0 : sum_ratio / double(records_.size());
   }
 
+  // ---- explicit integrators with a compliant law ------------------------------------
+
+  // The stages an explicit integrator drives (integrators/explicit_integrators.hpp).
+  class explicit_stages {
+   public:
+    explicit explicit_stages(world& w, scalar dt, scalar alert) : w_(w), dt_(dt), alert_(alert) {}
+    [[nodiscard]] bool forces_valid() const noexcept { return w_.forces_valid_; }
+    void compute_forces() { w_.compute_forces(dt_, alert_); }
+    void kick(scalar h) {
+      auto& b = w_.bodies_;
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        b.velocity[i] += (h * b.inverse_mass[i]) * w_.force_[i];
+        if constexpr (has_rotation) b.angular_velocity[i] += (h * b.inverse_inertia[i]) * w_.torque_[i];
+      }
+    }
+    void drift(scalar h) {
+      auto& b = w_.bodies_;
+      for (std::size_t i = 0; i < b.size(); ++i) b.position[i] += h * b.velocity[i];
+      if constexpr (has_rotation)
+        for (std::size_t i = 0; i < b.size(); ++i)
+          b.orientation[i] = (math::exp_map<scalar>(h * b.angular_velocity[i]) * b.orientation[i]).normalized();
+      w_.forces_valid_ = false;
+    }
+
+   private:
+    world& w_;
+    scalar dt_;
+    scalar alert_;
+  };
+
+  void step_explicit(scalar dt) {
+    const auto t0 = clock::now();
+    const state_extent extent = check_state(dt);
+    const scalar alert = scalar(def_.alert_distance) + scalar(def_.alert_fraction) * extent.min_radius +
+                         2 * (extent.max_speed + def_.gravity.norm() * dt) * dt;
+    report_ = {};
+    if (!energy_reference_set_) {
+      energy_reference_ = kinetic_energy() + potential_energy();
+      energy_reference_set_ = true;
+    }
+    critical_step_ = a_priori_critical_step();
+    explicit_stages stages(*this, dt, alert);
+    integrator_type::step(stages, dt);
+    report_.critical_time_step = double(critical_step_);
+    const double allowed = def_.integrator.critical_fraction * double(critical_step_);
+    if (double(dt) > allowed) {
+      report_.above_critical_step = true;
+      if (def_.integrator.above_critical == integrators::on_critical_step::refuse)
+        throw error("moreau::world::step",
+                    "dt exceeds the critical step of the explicit integrator (" + detail::to_text(allowed) +
+                        " s, stiffest contact and smallest mass); reduce dt or use moreau_jean",
+                    detail::to_text(double(dt)));
+    }
+    watch_energy(dt);
+    last_dt_ = dt;
+    report_.bodies = bodies_.size();
+    report_.contacts = records_.size();
+    report_.free_velocity_seconds = seconds_since(t0) - report_.detection_seconds;
+  }
+
+  // A priori bound of the law for the smallest body (Rayleigh time for Hertz).
+  [[nodiscard]] scalar a_priori_critical_step() const {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const double r = double(bodies_.shape[i].radius), m = 1.0 / double(bodies_.inverse_mass[i]);
+      const double density = m / double(bodies_.shape[i].volume());
+      best = std::min(best, law::critical_time_step(def_.contact_law, m / 2, r, density));
+    }
+    return scalar(best);
+  }
+
+  // Energy monitor: compliant contacts, drag and gravity cannot raise kinetic + potential
+  // energy above its value when the bodies last changed; a rise means the explicit step is
+  // unstable. Stops with a clear error instead of running on to NaN.
+  void watch_energy(scalar dt) {
+    const double e = kinetic_energy() + potential_energy();
+    const double scale = std::max(std::abs(energy_reference_), kinetic_energy()) + 1e-300;
+    if (!(e <= energy_reference_ + 1e-3 * scale))
+      throw error("moreau::world::step",
+                  "energy blow-up: kinetic + potential energy grew from " + detail::to_text(energy_reference_) +
+                      " J; the explicit step dt = " + detail::to_text(double(dt)) +
+                      " s is unstable (critical " + detail::to_text(double(critical_step_)) + " s)",
+                  detail::to_text(e));
+  }
+
+  void compute_forces(scalar dt, scalar alert) {
+    const auto t_detect = clock::now();
+    detect(bodies_.position, alert);
+    index_previous();
+    report_.detection_seconds += seconds_since(t_detect);
+    const std::size_t n = bodies_.size();
+    force_.resize(n);
+    if constexpr (has_rotation) {
+      torque_.assign(n, vec3<scalar>::Zero());
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const scalar m = 1 / bodies_.inverse_mass[i];
+      force_[i] = m * def_.gravity;
+      if constexpr (drag_type::enabled)
+        force_[i] += drag_type::force(bodies_.velocity[i].template cast<double>(),
+                                      bodies_.position[i].template cast<double>(), double(bodies_.shape[i].radius),
+                                      double(m), def_.drag)
+                         .template cast<scalar>();
+    }
+    records_.clear();
+    info_.clear();
+    for (const detected_contact& d : detected_) {
+      if (!(d.geometry.gap < 0)) continue;  // a compliant law acts only on overlaps
+      const bool is_wall = (d.partner & wall_bit) != 0;
+      const std::uint32_t a = d.a, b = is_wall ? static_cast<std::uint32_t>(n) : d.partner;
+      const auto& g = d.geometry;
+      const std::uint32_t mat_b = is_wall ? wall_material(d.partner) : bodies_.material[b];
+      const auto& pair = materials_.pair(bodies_.material[a], mat_b);
+      const vec3<double> normal = g.normal.template cast<double>();
+      // Relative velocity of a's contact point w.r.t. b's (lever arms from the centres).
+      vec3<double> u = bodies_.velocity[a].template cast<double>();
+      if (!is_wall) u -= bodies_.velocity[b].template cast<double>();
+      if constexpr (has_rotation) {
+        u += double(g.lever_a) * normal.cross(bodies_.angular_velocity[a].template cast<double>());
+        if (!is_wall) u += double(g.lever_b) * normal.cross(bodies_.angular_velocity[b].template cast<double>());
+      }
+      const double u_n = u.dot(normal);
+      const vec3<double> u_t = u - u_n * normal;
+      const double im = double(bodies_.inverse_mass[a]) + (is_wall ? 0.0 : double(bodies_.inverse_mass[b]));
+      const double r_eff = is_wall ? double(radii_[a])
+                                   : double(radii_[a] * radii_[b] / (radii_[a] + radii_[b]));
+      const previous_contact* prev = find_previous(a, d.partner);
+      vec3<double> xi = prev ? prev->memory.tangential_history : vec3<double>::Zero();
+      contact::detail::rotate_history(xi, normal);
+      const auto f = law::force(pair, def_.contact_law, -double(g.gap), -u_n, u_t, xi, r_eff, 1.0 / im, double(dt));
+      const vec3<scalar> F = (f.normal * normal + f.tangential).template cast<scalar>();
+      force_[a] += F;
+      if (!is_wall) force_[b] -= F;
+      if constexpr (has_rotation) {
+        const vec3<scalar> nxF = g.normal.cross(F);
+        torque_[a] -= g.lever_a * nxF;
+        if (!is_wall) torque_[b] -= g.lever_b * nxF;
+      }
+      critical_step_ = std::min(critical_step_, scalar(2 * std::sqrt(1.0 / (im * f.stiffness))));
+      records_.push_back({a, b, g.normal, g.lever_a, g.lever_b, F, xi});
+      const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);
+      info_.push_back({a, d.partner, g.gap, r_local});
+    }
+    remember_contacts();
+    double max_ratio = 0, sum_ratio = 0;
+    for (const auto& i : info_) {
+      const double ratio = double(-i.gap / i.local_radius);
+      max_ratio = std::max(max_ratio, ratio);
+      sum_ratio += ratio;
+    }
+    report_.max_interpenetration = max_ratio;
+    report_.mean_interpenetration = info_.empty() ? 0.0 : sum_ratio / double(info_.size());
+    forces_valid_ = true;
+  }
+
   void remember_contacts() {
     previous_.resize(records_.size());
     for (std::size_t k = 0; k < records_.size(); ++k) {
       previous_[k].a = info_[k].a;
       previous_[k].partner = info_[k].partner;
-      previous_[k].impulse = records_[k].impulse;
-      if constexpr (record_type::has_tangent) previous_[k].t = records_[k].tangent.t;
+      if constexpr (is_compliant) {
+        previous_[k].memory.tangential_history = records_[k].tangential_history;
+      } else {
+        previous_[k].memory.impulse = records_[k].impulse;
+        if constexpr (record_type::has_tangent) previous_[k].memory.t = records_[k].tangent.t;
+      }
     }
   }
 
@@ -527,6 +734,8 @@ template <class Config> class world {
   std::vector<std::uint32_t> plane_material_;
   std::vector<cylinder_type> cylinders_;
   std::vector<std::uint32_t> cylinder_material_;
+  std::vector<bool> plane_enabled_;
+  std::vector<bool> cylinder_enabled_;
   MOREAU_NO_UNIQUE_ADDRESS solver_type solver_{};
   broad_phase_type broad_phase_{};
 
@@ -543,6 +752,14 @@ template <class Config> class world {
   std::vector<std::uint32_t> previous_start_;
   std::vector<std::uint32_t> previous_sorted_;
   std::vector<std::uint32_t> new_slot_;
+
+  // Explicit integrators: forces and torques of the current state.
+  std::vector<vec3<scalar>> force_;
+  std::vector<vec3<scalar>> torque_;
+  bool forces_valid_ = false;
+  scalar critical_step_ = 0;
+  double energy_reference_ = 0;
+  bool energy_reference_set_ = false;
 
   step_report report_{};
   scalar last_dt_ = 0;
