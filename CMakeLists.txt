@@ -30,7 +30,7 @@ if(PROJECT_IS_TOP_LEVEL)
   option(MOREAU_BUILD_TESTS "Build the Moreau tests" ON)
   option(MOREAU_BUILD_EXAMPLES "Build the Moreau examples" ON)
   option(MOREAU_BUILD_BENCHMARKS "Build the Moreau benchmarks (use a Release build)" OFF)
-  option(MOREAU_ENABLE_HDF5 "Look for HDF5 (C) for the optional HDF5 writer" OFF)
+  option(MOREAU_ENABLE_HDF5 "Look for HDF5 (C) for the optional FCLIB reader/writer (moreau::hdf5)" OFF)
   option(MOREAU_ENABLE_OPENMP "Build our own targets with OpenMP" OFF)
   option(MOREAU_WARNINGS_AS_ERRORS "Turn warnings into errors on our own targets" ON)
 
@@ -61,9 +61,26 @@ if(PROJECT_IS_TOP_LEVEL)
     target_link_libraries(moreau_dev_flags INTERFACE OpenMP::OpenMP_CXX)
   endif()
 
+  # Optional HDF5 (C API) for the FCLIB reader/writer, include/moreau/io/fclib.hpp. When found,
+  # moreau::hdf5 carries it and MOREAU_HAS_HDF5; tests/io/ and HDF5 benchmarks need that target.
   if(MOREAU_ENABLE_HDF5)
-    # Nothing uses it yet; a target that writes HDF5 will link hdf5::hdf5.
-    find_package(HDF5 REQUIRED COMPONENTS C)
+    find_package(HDF5 COMPONENTS C)
+    if(HDF5_FOUND)
+      add_library(moreau_hdf5 INTERFACE)
+      add_library(moreau::hdf5 ALIAS moreau_hdf5)
+      if(TARGET HDF5::HDF5)
+        target_link_libraries(moreau_hdf5 INTERFACE moreau::moreau HDF5::HDF5)
+      else()
+        target_include_directories(moreau_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+        target_link_libraries(moreau_hdf5 INTERFACE moreau::moreau ${HDF5_C_LIBRARIES})
+        target_compile_definitions(moreau_hdf5 INTERFACE ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
+      endif()
+      target_compile_definitions(moreau_hdf5 INTERFACE MOREAU_HAS_HDF5)
+      message(STATUS "moreau: HDF5 ${HDF5_VERSION} found, FCLIB I/O enabled (moreau::hdf5)")
+    else()
+      message(WARNING "moreau: MOREAU_ENABLE_HDF5=ON but HDF5 (C) was not found; FCLIB I/O, "
+                      "tests/io/ and HDF5 benchmarks are skipped (install libhdf5-dev)")
+    endif()
   endif()
 
   if(MOREAU_BUILD_TESTS)

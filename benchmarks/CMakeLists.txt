@@ -4,6 +4,7 @@
 # (Release): timings from any other build type are not meaningful.
 # Executables land in <build>/benchmarks/<name>. Catch2, when installed, is linked so a file
 # may use BENCHMARK (define CATCH_CONFIG_MAIN and CATCH_CONFIG_ENABLE_BENCHMARKING itself).
+# moreau::hdf5 is linked too when it exists (`cmake --preset bench -D MOREAU_ENABLE_HDF5=ON`).
 file(GLOB moreau_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 if(NOT moreau_bench_sources)
@@ -30,5 +31,11 @@ foreach(source ${moreau_bench_sources})
   if(TARGET Catch2::Catch2)
     target_link_libraries(${name} PRIVATE Catch2::Catch2)
   endif()
+  # HDF5 (FCLIB I/O) when configured with -D MOREAU_ENABLE_HDF5=ON: the file sees MOREAU_HAS_HDF5.
+  if(TARGET moreau::hdf5)
+    target_link_libraries(${name} PRIVATE moreau::hdf5)
+  endif()
+  # The shared folder beside the repository (FCLIB problems, scenes), for data-driven benchmarks.
+  target_compile_definitions(${name} PRIVATE MOREAU_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()

@@ -2,6 +2,7 @@
 # One binary per test folder (STYLE.md §5.8):
 #   unit/     Catch2, mirrors include/           → moreau_unit_tests     (ctest: unit.<case>)
 #   physics/  Catch2, analytic & convergence     → moreau_physics_tests  (ctest: physics.<case>)
+#   io/       Catch2, FCLIB/HDF5 (moreau::hdf5)  → moreau_io_tests       (ctest: io.<case>)
 #   static/   static_assert only; the build is the test → moreau_static_tests (ctest: static.compile)
 #   fail/     must-not-compile, message pinned by regex  (ctest: fail.<name>, see fail/CMakeLists.txt)
 #   package/  consumer project, installed and as a subdirectory (ctest: package.*)
@@ -39,6 +40,18 @@ endfunction()
 
 moreau_add_catch_binary(unit moreau_unit_tests "unit.")
 moreau_add_catch_binary(physics moreau_physics_tests "physics.")
+
+# io/: FCLIB files through HDF5, only when moreau::hdf5 exists (-D MOREAU_ENABLE_HDF5=ON, the
+# `hdf5` preset). The FCLIB test problems live in the shared folder beside the repository.
+if(TARGET moreau::hdf5)
+  moreau_add_catch_binary(io moreau_io_tests "io.")
+  if(TARGET moreau_io_tests)
+    target_link_libraries(moreau_io_tests PRIVATE moreau::hdf5)
+    target_compile_definitions(moreau_io_tests PRIVATE MOREAU_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  endif()
+else()
+  message(STATUS "moreau: HDF5 not enabled or not found, tests/io/ (moreau_io_tests) not built")
+endif()
 
 # Compile-only checks: every .cpp under static/ is static_asserts; main.cpp makes it a program.
 file(GLOB_RECURSE moreau_static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp)
