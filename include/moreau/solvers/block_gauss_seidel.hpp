@@ -29,6 +29,7 @@
 //   for each block of k sweeps (k = sweeps_per_check):
 //     for α in order (fixed, or a fresh split_mix64 permutation per sweep): local solve, apply
 //     check: r¹_α = local solve at the current r, not applied → LMGC90 norms + natural map
+//            (with criteria::natural_map only the natural map, one W r, until the last check)
 #pragma once
 
 #include <algorithm>
@@ -39,6 +40,7 @@
 #include <limits>
 #include <numeric>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -400,11 +402,20 @@ template <class Criterion = criteria::natural_map, class Order = order::shuffled
       }
       report.iterations += params.sweeps_per_check;
       const auto t0 = std::chrono::steady_clock::now();
-      report.measures = measure_prepared(problem, reaction, params);
+      if constexpr (std::is_same_v<Criterion, criteria::natural_map>) {
+        // The natural map alone decides: one product W r per check; the LMGC90 norms (a local
+        // solve per contact) are filled in at the last check only.
+        report.measures.natural_map_error = natural_map_error(problem, reaction);
+        report.converged = Criterion::converged(report.measures, params.tolerance);
+        if (report.converged || check + 1 == params.max_checks)
+          report.measures = measure_prepared(problem, reaction, params);
+      } else {
+        report.measures = measure_prepared(problem, reaction, params);
+        report.converged = Criterion::converged(report.measures, params.tolerance);
+      }
       report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++report.checks;
       report.error = Criterion::error(report.measures);
-      report.converged = Criterion::converged(report.measures, params.tolerance);
       if (report.converged) break;
     }
     return report;
