@@ -64,6 +64,7 @@ if(PROJECT_IS_TOP_LEVEL)
   # Optional HDF5 (C API) for the FCLIB reader/writer, include/moreau/io/fclib.hpp. When found,
   # moreau::hdf5 carries it and MOREAU_HAS_HDF5; tests/io/ and HDF5 benchmarks need that target.
   if(MOREAU_ENABLE_HDF5)
+    enable_language(C)  # FindHDF5's C component test-compiles a C program
     find_package(HDF5 COMPONENTS C)
     if(HDF5_FOUND)
       add_library(moreau_hdf5 INTERFACE)
