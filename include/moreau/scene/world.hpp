@@ -30,10 +30,12 @@
 #include <moreau/contact/compliant_record.hpp>
 #include <moreau/contact/contact_record.hpp>
 #include <moreau/contact/detection/sphere_contacts.hpp>
+#include <moreau/contact/laws/compliant_force.hpp>
 #include <moreau/contact/laws/material_table.hpp>
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
 #include <moreau/core/random.hpp>
+#include <moreau/integrators/explicit_integrators.hpp>
 #include <moreau/particles/body_store.hpp>
 #include <moreau/report/step_report.hpp>
 #include <moreau/scene/concepts.hpp>
@@ -246,6 +248,8 @@ template <class Config> class world {
   [[nodiscard]] const definition& parameters() const noexcept { return def_; }
   [[nodiscard]] definition& parameters() noexcept { return def_; }
   [[nodiscard]] double time() const noexcept { return time_; }
+  /// Length of the last step taken [s] (0 before the first).
+  [[nodiscard]] double last_dt() const noexcept { return double(last_dt_); }
   [[nodiscard]] std::uint64_t step_count() const noexcept { return step_count_; }
   [[nodiscard]] std::span<const plane_type> planes() const noexcept { return planes_; }
   [[nodiscard]] std::span<const cylinder_type> cylinders() const noexcept { return cylinders_; }
@@ -479,6 +483,8 @@ template <class Config> class world {
   void assemble(scalar dt) {
     const std::uint32_t wall_body = static_cast<std::uint32_t>(bodies_.size());
     const double inv_dt = 1.0 / double(dt);
+    // A persistent force gives an impulse ∝ Δt: rescale the warm start when Δt changes.
+    const scalar warm_scale = last_dt_ > 0 ? dt / last_dt_ : scalar(1);
     records_.clear();
     info_.clear();
     free_local_.clear();
@@ -524,9 +530,9 @@ template <class Config> class world {
           w_t += g.lever_a * g.lever_a * ia + g.lever_b * g.lever_b * ib;
         }
         c.tangent.inverse_w_t = scalar(1) / w_t;
-        c.impulse = prev ? prev->memory.impulse : impulse_type::Zero();
+        c.impulse = prev ? impulse_type(warm_scale * prev->memory.impulse) : impulse_type::Zero();
       } else {
-        c.impulse = prev ? prev->memory.impulse : scalar(0);
+        c.impulse = prev ? warm_scale * prev->memory.impulse : scalar(0);
       }
       records_.push_back(c);
       const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);

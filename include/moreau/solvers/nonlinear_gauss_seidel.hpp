@@ -5,7 +5,7 @@
 // current impulses, solves its local problem exactly (contact_problem.hpp) and pushes
 // Δp_α back with M⁻¹ H_α:
 //
-//   for each block of k sweeps:                        k = sweeps_per_check
+//   for each block of k sweeps (the first block is 1 sweep): k = sweeps_per_check
 //     for α in order:  p_α ← (1−ω) p_α + ω LocalSolve(b_α);  v += M⁻¹ H_α Δp_α
 //     check: for every α, without applying, r⁰ = p_α, r¹ = LocalSolve(b_α) → LMGC90 norms,
 //            and the natural-map residual at r⁰ → stop when the criterion holds
@@ -40,6 +40,9 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     int max_checks = 200;         ///< cap on checks: at most k·max_checks sweeps per step [-]
     double relaxation = 1.0;      ///< ω ∈ (0, 2): over/under-relaxation of each local update [-]
     std::uint64_t seed = 1;       ///< seed of the shuffled order [-]
+    /// Also check after the first sweep: a warm start that is already converged (a plug in
+    /// flight, a pile at rest) then costs 1 sweep + 1 check instead of k sweeps + 1 check.
+    bool check_after_first_sweep = true;
   };
 
   static void validate(const parameters& p, std::string_view where) {
@@ -56,13 +59,14 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     using T = typename contact::contact_problem<Record>::scalar;
     const T omega = T(params.relaxation);
     for (int check = 0; check < params.max_checks; ++check) {
-      for (int sweep = 0; sweep < params.sweeps_per_check; ++sweep) {
+      const int sweeps = check == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;
+      for (int sweep = 0; sweep < sweeps; ++sweep) {
         if (omega == T(1))
           sweep_once<false>(problem, omega);
         else
           sweep_once<true>(problem, omega);
       }
-      report.iterations += params.sweeps_per_check;
+      report.iterations += sweeps;
       const auto t0 = std::chrono::steady_clock::now();
       report.measures = measure(problem);
       report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -121,7 +125,12 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     }
     convergence_measures m;
     m.loaded_contacts = loaded;
-    if (loaded > 0 && sum_wrwr > 0 && sum_wrr > 0) {
+    // LMGC90's norms are relative to the reactions themselves; when the velocity change the
+    // reactions make, QuadWR, is below 1e-10 of the RMS free velocity (a plug in free flight,
+    // a released sample) they only measure round-off, and the problem is solved as it stands.
+    const double q_rms2 = sum_q / double(problem.size());
+    const bool negligible = sum_wrwr / double(std::max<std::size_t>(loaded, 1)) <= 1e-20 * q_rms2;
+    if (loaded > 0 && sum_wrwr > 0 && sum_wrr > 0 && !negligible) {
       const double n = double(loaded);
       const double quad_wr = std::sqrt(sum_wrwr / n);
       const double mean_wrr = sum_wrr / n;

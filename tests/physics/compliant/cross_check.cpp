@@ -13,7 +13,7 @@ struct hertz_pile : defaults<double> {
 }  // namespace
 
 // The same 500-bead pile, settled with NSCD (Signorini–Coulomb + Moreau–Jean) and then relaxed
-// with Hertz–Mindlin + velocity Verlet (E = 1e9 Pa, e = 0.5, Δt = 0.2 T_Rayleigh): the two
+// with Hertz–Mindlin + velocity Verlet (E = 1e9 Pa, e = 0.1 to damp the relaxation, Δt = 0.2 T_Rayleigh): the two
 // models agree on the floor reaction (= weight) and on the packing fraction within 2 %.
 TEST_CASE("Hertz-Mindlin and NSCD agree on a settled pile", "[compliant][cross_check]") {
   const test::pile_geometry geometry{};
@@ -27,7 +27,7 @@ TEST_CASE("Hertz-Mindlin and NSCD agree on a settled pile", "[compliant][cross_c
     nscd_reaction += nscd.wall_reaction(floor).z() / 10;
   }
 
-  world<hertz_pile> dem{{.contact_law = {.young_modulus = 1e9, .poisson_ratio = 0.3, .friction = 0.4, .restitution = 0.5}}};
+  world<hertz_pile> dem{{.contact_law = {.young_modulus = 1e9, .poisson_ratio = 0.3, .friction = 0.4, .restitution = 0.1}}};
   const auto dem_floor = test::build_pile(dem, 500, geometry);
   for (std::size_t i = 0; i < nscd.body_count(); ++i) dem.bodies().position[i] = nscd.bodies().position[i];
   dem.bodies_changed();
@@ -35,9 +35,9 @@ TEST_CASE("Hertz-Mindlin and NSCD agree on a settled pile", "[compliant][cross_c
   const double dt = 0.2 * dem.last_report().critical_time_step;
   for (int k = 0; k < 3000; ++k) dem.step(dt);
   double dem_reaction = 0;
-  for (int k = 0; k < 200; ++k) {
+  for (int k = 0; k < 500; ++k) {
     dem.step(dt);
-    dem_reaction += dem.wall_reaction(dem_floor).z() / 200;
+    dem_reaction += dem.wall_reaction(dem_floor).z() / 500;
   }
 
   const double weight = test::total_mass(nscd) * test::g;

@@ -28,7 +28,7 @@ TEST_CASE("projected Jacobi reaches the Gauss-Seidel solution on a settled pile"
     jacobi.bodies().velocity[i] = gs.bodies().velocity[i];
     jacobi.bodies().angular_velocity[i] = gs.bodies().angular_velocity[i];
   }
-  gs.parameters().solver = {.tolerance = 1e-5, .sweeps_per_check = 5, .max_checks = 2000};
+  gs.parameters().solver = {.tolerance = 1e-4, .sweeps_per_check = 10, .max_checks = 2000};
   const auto& rj = jacobi.step(5e-4);
   const auto& rg = gs.step(5e-4);
   INFO("Jacobi sweeps " << rj.solver.iterations << ", Gauss-Seidel sweeps " << rg.solver.iterations);

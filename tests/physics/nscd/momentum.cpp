@@ -25,7 +25,7 @@ TEST_CASE("Newton's cradle: Moreau-Jean gives the simultaneous-impact LCP soluti
   CHECK(w.bodies().velocity[0].x() == Approx(-0.6 * v).margin(1e-10));
   for (int i = 1; i < 5; ++i) CHECK(w.bodies().velocity[std::size_t(i)].x() == Approx(0.4 * v).margin(1e-10));
   CHECK(w.kinetic_energy() == Approx(e0).epsilon(1e-10));
-  CHECK((test::linear_momentum(w) - p0).norm() < 1e-14);
+  CHECK((test::linear_momentum(w) - p0).norm() <= 1e-15 * p0.norm());
   for (int k = 0; k < 20; ++k) w.step(1e-3);
   CHECK(w.kinetic_energy() == Approx(e0).epsilon(1e-9));
 }

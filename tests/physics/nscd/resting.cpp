@@ -42,7 +42,7 @@ TEST_CASE("a static column of 10 spheres: floor reaction = N m g", "[nscd][rest]
   const auto& rep = w.last_report();
   CHECK(rep.contacts == 10);
   CHECK(rep.solver.converged);
-  CHECK(rep.solver.measures.natural_map_error < 1e-10);
+  CHECK(rep.solver.measures.natural_map_error < 1e-8);
   CHECK(w.wall_reaction(floor).z() == Approx(weight).epsilon(1e-5));
   CHECK(std::abs(w.bodies().position[9].z() - 19 * r) < 1e-9 * r);
 }

@@ -68,8 +68,7 @@ TEST_CASE("NLGS solves a stacked problem and the criteria agree at convergence",
   CHECK(report.converged);
   CHECK(report.measures.natural_map_error < 1e-12);
   CHECK(report.measures.quad_dv < 1e-10);
-  CHECK(report.iterations % 5 == 0);
-  CHECK(report.checks * 5 == report.iterations);
+  CHECK(report.iterations == 1 + 5 * (report.checks - 1));  // a check after the first sweep, then every 5
   CHECK(contacts[0].impulse[0] == Approx(3 * m * v).epsilon(1e-10));
   CHECK(contacts[1].impulse[0] == Approx(2 * m * v).epsilon(1e-10));
   CHECK(contacts[2].impulse[0] == Approx(1 * m * v).epsilon(1e-10));

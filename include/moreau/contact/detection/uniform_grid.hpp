@@ -6,8 +6,8 @@
 // adjacent cells. Each step: cell of every centre → bucket (hash of the 3 integer cell
 // coordinates, table of 2^k ≥ 2N buckets) → counting sort of bodies by bucket (O(N), arrays
 // reused, no allocation once warmed up). A query visits the 27 neighbour cells of body i,
-// skips buckets already visited (two cells may share a bucket), and reports j > i. Hash
-// collisions only add candidates, never lose one.
+// skips buckets already visited (two cells may share a bucket: a per-bucket stamp makes the
+// test O(1)), and reports j > i. Hash collisions only add candidates, never lose one.
 #pragma once
 
 #include <algorithm>
@@ -44,6 +44,8 @@ class uniform_grid {
     const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(2 * n, 16));
     mask_ = buckets - 1;
     bucket_start_.assign(buckets + 1, 0);
+    stamp_.assign(buckets, 0);
+    query_ = 0;
     cell_.resize(n);
     bucket_of_.resize(n);
     sorted_.resize(n);
@@ -63,17 +65,15 @@ class uniform_grid {
   /// fn(i, j) for every candidate pair, i < j; each pair once.
   template <class Fn> void for_each_candidate_pair(Fn&& fn) const {
     const std::size_t n = cell_.size();
-    std::array<std::uint32_t, 27> visited{};
     for (std::size_t i = 0; i < n; ++i) {
       const auto& c = cell_[i];
-      int visited_count = 0;
+      const std::uint32_t stamp = ++query_;
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dz = -1; dz <= 1; ++dz) {
             const std::uint32_t b = bucket({c[0] + dx, c[1] + dy, c[2] + dz});
-            if (std::find(visited.begin(), visited.begin() + visited_count, b) != visited.begin() + visited_count)
-              continue;
-            visited[static_cast<std::size_t>(visited_count++)] = b;
+            if (stamp_[b] == stamp) continue;
+            stamp_[b] = stamp;
             for (std::uint32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
               const std::uint32_t j = sorted_[k];
               if (j > i) fn(static_cast<std::uint32_t>(i), j);
@@ -105,6 +105,9 @@ class uniform_grid {
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> fill_;
   std::vector<std::uint32_t> sorted_;
+  // Visit marks of the current query (mutable: a const query only touches this scratch).
+  mutable std::vector<std::uint32_t> stamp_;
+  mutable std::uint32_t query_ = 0;
 };
 
 static_assert(BroadPhase<uniform_grid>);

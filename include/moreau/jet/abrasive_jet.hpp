@@ -1,0 +1,327 @@
+// SPDX-License-Identifier: MIT
+// The abrasive water-jet model of Laniel et al. (2017), MODEL.md §0.1 steps 1–7, composed
+// from the library: granulometry → geometric deposit in the canon → NSCD gravity settling on
+// a temporary floor → measured sample volume → phase assignment (Cv, eq. M) → launch at
+// v0 = C_vel sqrt(2p/ρ_w) with the floor removed → flight with quadratic air drag past the
+// exit plane → impact on the target plane at stand-off h, sensed ring by ring.
+//
+// Geometry (MODEL.md §7): jet axis along −z, canon = inner wall of the tube x² + y² ≤ R_c²,
+// 0 ≤ z ≤ L_c; exit plane z = 0 (also the temporary floor); target plane z = −h, normal +z.
+// Beads that leave the region of interest (radially beyond the sink radius, or resting on the
+// target longer than the stop time) are removed so the cost stays bounded.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <moreau/core/error.hpp>
+#include <moreau/core/math.hpp>
+#include <moreau/drag/quadratic.hpp>
+#include <moreau/jet/deposit.hpp>
+#include <moreau/jet/granulometry.hpp>
+#include <moreau/jet/phases.hpp>
+#include <moreau/jet/target_sensor.hpp>
+#include <moreau/report/run_report.hpp>
+#include <moreau/scene/defaults.hpp>
+#include <moreau/scene/integrate.hpp>
+#include <moreau/scene/world.hpp>
+
+namespace moreau::jet {
+
+/// The policy bundle of the jet: defaults (spheres, rotation, Signorini–Coulomb, Moreau–Jean,
+/// NLGS) plus quadratic air drag.
+struct jet_config : defaults<double> {
+  using drag = moreau::drag::quadratic;
+};
+
+/// Every number of one AWJ run, SI units, defaults of the reference scene (MODEL.md §7).
+struct jet_parameters {
+  // Canon and sample
+  double canon_diameter = 0.76e-3;       ///< D = 2R_c, inner diameter of the focusing tube [m]
+  double bead_diameter_min = 0.12e-3;    ///< granulometry: uniform by number on [min, max] [m]
+  double bead_diameter_max = 0.24e-3;    ///< largest bead < D/3 to avoid clogging [m]
+  double column_height = 4e-3;           ///< intended settled column height; sets the bead count with φ = 0.6 [m]
+  std::size_t bead_count = 0;            ///< beads to deposit; 0 = from column_height [-]
+  // Phases
+  double abrasive_volume_ratio = 0.0;    ///< Cv [-]
+  double abrasive_density = 4100.0;      ///< ρ_ab, garnet [kg/m³]
+  double water_density = 1000.0;         ///< ρ_w [kg/m³]
+  // Launch
+  double pressure = 53e6;                ///< water static pressure p [Pa]
+  double velocity_coefficient = 0.98;    ///< C_vel [-]
+  double exit_velocity = 0.0;            ///< v0 [m/s]; 0 = C_vel sqrt(2p/ρ_w)
+  // Air
+  double air_density = 1.204;            ///< ρ_air [kg/m³]
+  double drag_coefficient = 0.44;        ///< C_d [-]
+  // Target and contacts
+  double standoff = 10e-3;               ///< h, exit plane to target [m]
+  double abrasive_friction = 0.4;        ///< μ abrasive–abrasive and abrasive–wall [-]
+  double water_friction = 0.05;          ///< μ of any pair with a water bead ("equivalent fluid") [-]
+  // Numerics
+  double theta = 0.5;                    ///< Moreau–Jean θ [-]
+  double time_step = 0.0;                ///< Δt [s]; 0 = v0 Δt = displacement_fraction · r_min
+  double displacement_fraction = 0.02;   ///< v0 Δt / r_min when time_step = 0 [-]
+  double tolerance = 1.666e-4;           ///< NLGS QM/16 tolerance [-]
+  int sweeps_per_check = 50;             ///< NLGS sweeps per check [-]
+  int max_checks = 200;                  ///< NLGS check cap [-]
+  // Settling on the temporary floor
+  double settle_time_step = 2e-5;        ///< [s]
+  int settle_max_steps = 4000;           ///< cap [-]
+  double settle_energy_ratio = 1e-6;     ///< stop when KE < ratio · Σ m g H_s [-]
+  // Sinks and end of run
+  double sink_radius = 3e-3;             ///< beads beyond this distance from the axis are removed [m]
+  double stop_speed_fraction = 0.02;     ///< a bead slower than this × v0 near the target is "stopped" [-]
+  double stop_time = 1e-6;               ///< stopped beads are removed after this long [s]
+  double end_time = 0.0;                 ///< flight time simulated [s]; 0 = (h + 2.5 H_s)/v0
+  // Post-processing
+  ring_layout rings{};                   ///< Δr = 0.1 mm out to 2 mm
+  std::uint64_t seed = 1;                ///< every random choice of the run flows from it [-]
+
+  [[nodiscard]] double launch_velocity() const {
+    return exit_velocity > 0 ? exit_velocity : velocity_coefficient * std::sqrt(2 * pressure / water_density);
+  }
+
+  void validate() const {
+    constexpr const char* where = "moreau::jet::jet_parameters";
+    require_positive(canon_diameter, where, "canon_diameter");
+    require_positive(bead_diameter_min, where, "bead_diameter_min");
+    require(bead_diameter_max > bead_diameter_min, where, "bead_diameter_max must be > bead_diameter_min",
+            bead_diameter_max);
+    require(bead_diameter_max < canon_diameter, where, "bead_diameter_max must be < canon_diameter",
+            bead_diameter_max);
+    require(bead_count > 0 || (std::isfinite(column_height) && column_height > 0), where,
+            "column_height must be finite and > 0 when bead_count = 0", column_height);
+    require_positive(abrasive_density, where, "abrasive_density");
+    require_positive(water_density, where, "water_density");
+    require(std::isfinite(exit_velocity) && exit_velocity >= 0, where, "exit_velocity must be finite and >= 0",
+            exit_velocity);
+    if (exit_velocity == 0) require_positive(pressure, where, "pressure");
+    require_in_range(velocity_coefficient, 0.0, 1.0, where, "velocity_coefficient");
+    require(std::isfinite(air_density) && air_density >= 0, where, "air_density must be finite and >= 0", air_density);
+    require(std::isfinite(drag_coefficient) && drag_coefficient >= 0, where,
+            "drag_coefficient must be finite and >= 0", drag_coefficient);
+    require(std::isfinite(standoff) && standoff >= 0, where, "standoff must be finite and >= 0", standoff);
+    require(std::isfinite(time_step) && time_step >= 0, where, "time_step must be finite and >= 0", time_step);
+    require_positive(displacement_fraction, where, "displacement_fraction");
+    require_positive(settle_time_step, where, "settle_time_step");
+    require(settle_max_steps > 0, where, "settle_max_steps must be > 0", settle_max_steps);
+    require(sink_radius > canon_diameter / 2, where, "sink_radius must exceed the canon radius", sink_radius);
+    require(std::isfinite(end_time) && end_time >= 0, where, "end_time must be finite and >= 0", end_time);
+    rings.validate(where);
+  }
+};
+
+/// What the sample preparation measured.
+struct sample_report {
+  std::size_t beads_requested = 0;   ///< drawn from the granulometry [-]
+  std::size_t beads = 0;             ///< deposited and kept [-]
+  std::size_t dropped = 0;           ///< the deposit could not place them [-]
+  double deposit_packing_fraction = 0;  ///< geometric deposit [-]
+  double height = 0;                 ///< H_s after settling, max(z + r) [m]
+  double volume = 0;                 ///< V = π R_c² H_s [m³]
+  double packing_fraction = 0;       ///< bead volume / V after settling [-]
+  int settle_steps = 0;              ///< NSCD steps of the settling [-]
+  bool settled = false;              ///< KE fell below the threshold within the cap
+  phase_assignment phases{};         ///< abrasive beads, ρ_wb, KS check
+  double mean_drag_length = 0;       ///< λ̄ = mean of λ_k over the beads (MODEL.md eq. λ) [m]
+};
+
+/// A run: the sample, the launch, and the sensor's raw data (post-processing is separate).
+struct jet_run {
+  jet_parameters parameters{};
+  sample_report sample{};
+  double exit_velocity = 0;          ///< v0 [m/s]
+  double time_step = 0;              ///< Δt of the flight [s]
+  double canon_area = 0;             ///< S = π R_c² [m²]
+  std::size_t beads_removed = 0;     ///< by the sinks [-]
+  run_totals flight{};               ///< cost and accuracy of the flight
+  double deposit_seconds = 0, settle_seconds = 0, flight_seconds = 0;  ///< wall time per phase [s]
+  std::optional<target_sensor> sensor; ///< rings and F(t)
+};
+
+namespace detail {
+// Removes beads beyond the sink radius, and beads resting near the target for stop_time.
+class jet_sinks {
+ public:
+  jet_sinks(const jet_parameters& p, double v0, double r_max)
+      : sink_radius_(p.sink_radius), stop_speed_(p.stop_speed_fraction * v0), stop_time_(p.stop_time),
+        target_zone_(-p.standoff + 3 * r_max) {}
+
+  template <class World> std::size_t apply(World& w) {
+    const auto& b = w.bodies();
+    const double now = w.time();
+    keep_.assign(b.size(), true);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const auto& x = b.position[i];
+      if (std::hypot(x.x(), x.y()) > sink_radius_) {
+        keep_[i] = false;
+        continue;
+      }
+      if (x.z() < target_zone_ && b.velocity[i].norm() < stop_speed_) {
+        const auto [it, fresh] = stopped_since_.try_emplace(b.id[i], now);
+        if (!fresh && now - it->second >= stop_time_) keep_[i] = false;
+      } else {
+        stopped_since_.erase(b.id[i]);
+      }
+    }
+    return w.remove_bodies_if_not([&](std::size_t slot) { return bool(keep_[slot]); });
+  }
+
+ private:
+  double sink_radius_, stop_speed_, stop_time_, target_zone_;
+  std::vector<bool> keep_;
+  std::unordered_map<std::uint64_t, double> stopped_since_;
+};
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace detail
+
+/// Steps 1–7: prepares the sample and runs the jet onto the target. O(N) per step.
+[[nodiscard]] inline jet_run run_jet(const jet_parameters& p) {
+  p.validate();
+  jet_run run;
+  run.parameters = p;
+  const double R = p.canon_diameter / 2;
+  run.canon_area = math::pi<double> * R * R;
+  run.exit_velocity = p.launch_velocity();
+  split_mix64 seeds(p.seed);
+  const std::uint64_t seed_granulometry = seeds(), seed_deposit = seeds(), seed_solver = seeds(), seed_phases = seeds();
+
+  // 1. Granulometry: draw beads until their volume fills φ = 0.6 of the intended column.
+  const auto t_deposit = std::chrono::steady_clock::now();
+  const uniform_by_number sizes{p.bead_diameter_min, p.bead_diameter_max};
+  sizes.validate();
+  std::vector<double> radii;
+  {
+    split_mix64 rng(seed_granulometry);
+    const double target_volume = 0.6 * run.canon_area * p.column_height;
+    double volume = 0;
+    while (p.bead_count > 0 ? radii.size() < p.bead_count : volume < target_volume) {
+      const double r = sizes.sample(rng) / 2;
+      radii.push_back(r);
+      volume += 4.0 / 3.0 * math::pi<double> * r * r * r;
+    }
+  }
+  run.sample.beads_requested = radii.size();
+
+  // 2. Geometric deposit in the canon on the floor z = 0.
+  const deposit_result deposit = deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = seed_deposit});
+  run.sample.dropped = deposit.dropped.size();
+  run.sample.deposit_packing_fraction = deposit.packing_fraction;
+  run.deposit_seconds = detail::seconds_since(t_deposit);
+
+  // 3. World, walls and gravity settling with NSCD (drag acts past the exit plane only).
+  const double v0 = run.exit_velocity;
+  world<jet_config> w{{.gravity = {0, 0, -9.81},
+                       .contact_law = {.friction = p.abrasive_friction},
+                       .integrator = {.theta = p.theta},
+                       .solver = {.tolerance = p.tolerance, .sweeps_per_check = 10, .max_checks = 500,
+                                  .seed = seed_solver},
+                       .drag = {.air_density = p.air_density, .drag_coefficient = p.drag_coefficient,
+                                .region = {.point = {0, 0, 0}, .normal = {0, 0, -1}}}}};
+  const auto settling_material = w.add_material({.density = p.water_density});
+  const auto abrasive = w.add_material({.density = p.abrasive_density});
+  const auto steel = w.add_material({.density = 7800});
+  const double canon_length = std::max(5e-3, 1.5 * deposit.bed_height);
+  w.add(boundaries::cylinder<double>{.origin = {0, 0, 0}, .axis = {0, 0, 1}, .radius = R, .length = canon_length},
+        steel);
+  const auto floor = w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, steel);
+  const auto target = w.add(boundaries::plane<double>{.point = {0, 0, -p.standoff}, .normal = {0, 0, 1}}, steel);
+  w.set_wall_enabled(target, false);
+  double r_min = std::numeric_limits<double>::infinity(), r_max = 0;
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    if (std::isnan(deposit.centres[i].x())) continue;
+    w.add_body({radii[i]}, {.position = deposit.centres[i], .material = settling_material});
+    r_min = std::min(r_min, radii[i]);
+    r_max = std::max(r_max, radii[i]);
+  }
+  run.sample.beads = w.body_count();
+  require(run.sample.beads > 0, "moreau::jet::run_jet", "the deposit placed no bead; beads requested",
+          run.sample.beads_requested);
+
+  const auto t_settle = std::chrono::steady_clock::now();
+  const auto bed_height = [&] {
+    double h = 0;
+    for (std::size_t i = 0; i < w.body_count(); ++i)
+      h = std::max(h, w.bodies().position[i].z() + w.bodies().shape[i].radius);
+    return h;
+  };
+  double weight = 0;
+  for (const double im : w.bodies().inverse_mass) weight += 9.81 / im;
+  const double energy_scale = weight * deposit.bed_height;
+  for (run.sample.settle_steps = 0; run.sample.settle_steps < p.settle_max_steps; ++run.sample.settle_steps) {
+    w.step(p.settle_time_step);
+    if (run.sample.settle_steps > 10 && w.kinetic_energy() < p.settle_energy_ratio * energy_scale) {
+      run.sample.settled = true;
+      break;
+    }
+  }
+  run.settle_seconds = detail::seconds_since(t_settle);
+  run.sample.height = bed_height();
+  run.sample.volume = run.canon_area * run.sample.height;
+  double bead_volume = 0;
+  std::vector<double> kept_radii;
+  for (std::size_t i = 0; i < w.body_count(); ++i) {
+    kept_radii.push_back(w.bodies().shape[i].radius);
+    bead_volume += w.bodies().shape[i].volume();
+  }
+  run.sample.packing_fraction = bead_volume / run.sample.volume;
+
+  // 4. Phases: abrasive beads at random to Cv, water beads at the corrected density (eq. M).
+  run.sample.phases = assign_phases(kept_radii, run.sample.volume,
+                                    {.abrasive_volume_ratio = p.abrasive_volume_ratio,
+                                     .abrasive_density = p.abrasive_density,
+                                     .water_density = p.water_density,
+                                     .seed = seed_phases});
+  const auto water = w.add_material({.density = run.sample.phases.water_bead_density});
+  for (const auto other : {settling_material, abrasive, steel, water})
+    w.set_interaction(water, other, {.friction = p.water_friction, .restitution = 0.0});
+  for (std::size_t i = 0; i < w.body_count(); ++i)
+    w.set_body_material(i, run.sample.phases.is_abrasive[i] ? abrasive : water);
+  double lambda_sum = 0;
+  for (std::size_t i = 0; i < w.body_count(); ++i) {
+    const double m = 1 / w.bodies().inverse_mass[i], r = w.bodies().shape[i].radius;
+    lambda_sum += 1 / drag::quadratic::inverse_length(r, m, w.parameters().drag);
+  }
+  run.sample.mean_drag_length = lambda_sum / double(w.body_count());
+
+  // 5. Launch: floor removed, target in place, every bead at (0, 0, −v0), no spin.
+  w.set_wall_enabled(floor, false);
+  w.set_wall_enabled(target, true);
+  for (std::size_t i = 0; i < w.body_count(); ++i) {
+    w.bodies().velocity[i] = {0, 0, -v0};
+    w.bodies().angular_velocity[i].setZero();
+  }
+  w.bodies_changed();
+  w.parameters().solver = {.tolerance = p.tolerance, .sweeps_per_check = p.sweeps_per_check,
+                           .max_checks = p.max_checks, .seed = seed_solver};
+  run.time_step = p.time_step > 0 ? p.time_step : p.displacement_fraction * r_min / v0;
+  const double end_time = p.end_time > 0 ? p.end_time : (p.standoff + 2.5 * run.sample.height) / v0;
+
+  // 6–7. Flight and impact, sensed ring by ring; sinks keep the cost bounded.
+  const auto t_flight = std::chrono::steady_clock::now();
+  run.sensor.emplace(target, vec3<double>{0, 0, -p.standoff}, p.rings);
+  detail::jet_sinks sinks(p, v0, r_max);
+  const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
+  for (std::uint64_t k = 0; k < steps && w.body_count() > 0; ++k) {
+    step_report r = w.step(run.time_step);
+    const auto t_obs = std::chrono::steady_clock::now();
+    (*run.sensor)(w, r);
+    run.beads_removed += sinks.apply(w);
+    r.observer_seconds = detail::seconds_since(t_obs);
+    run.flight.add(r);
+  }
+  run.flight_seconds = detail::seconds_since(t_flight);
+  return run;
+}
+
+}  // namespace moreau::jet
