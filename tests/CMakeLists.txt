@@ -72,3 +72,6 @@ foreach(mode find_package add_subdirectory)
   # It configures and builds a project: one build at a time (shared with the fail tests).
   set_tests_properties(package.${mode} PROPERTIES RESOURCE_LOCK build LABELS package)
 endforeach()
+
+# The determinism test compares bits: no fused multiply-add contraction there (STYLE.md §5.8).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/physics/stability/long_run.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
