@@ -40,6 +40,7 @@
 #include <moreau/report/step_report.hpp>
 #include <moreau/scene/concepts.hpp>
 #include <moreau/scene/defaults.hpp>
+#include <moreau/solvers/local_problem.hpp>
 
 namespace moreau {
 
@@ -277,6 +278,75 @@ template <class Config> class world {
       return c.impulse[0] * c.normal + c.impulse[1] * c.tangent.t + c.impulse[2] * c.tangent.s;
     else
       return c.impulse * c.normal;
+  }
+
+  /// The local problem of the last step in the FCLIB local form (W, q, μ), components
+  /// (n, t, s): W = H M⁻¹ Hᵀ assembled from the contact operators (contact_record.hpp), q the
+  /// free local velocities with the Signorini bias, μ per contact. With the current impulses r
+  /// (impulses()), u = W r + q is the local velocity after the step. For inspection of a hard
+  /// step (write it with io::write_fclib_local) and for cross-checks with other solvers.
+  [[nodiscard]] solvers::local_problem local_problem() const
+    requires(!is_compliant && record_type::has_tangent)
+  {
+    const std::size_t n = records_.size();
+    // H_α restricted to one body: 3×6 from (v, ω) to (u_n, u_t, u_s), scaled by M⁻¹.
+    struct side {
+      std::size_t contact;
+      Eigen::Matrix<double, 3, 6> h;      // H_α,body
+      Eigen::Matrix<double, 6, 1> inv_m;  // diag M⁻¹
+    };
+    std::vector<std::vector<side>> by_body(bodies_.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      const record_type& c = records_[k];
+      const vec3<double> nn = c.normal.template cast<double>(), t = c.tangent.t.template cast<double>(),
+                         s_ = c.tangent.s.template cast<double>();
+      for (int end = 0; end < 2; ++end) {
+        const std::uint32_t body = end == 0 ? c.a : c.b;
+        if (body >= bodies_.size()) continue;  // the static wall slot
+        const double sign = end == 0 ? 1.0 : -1.0;
+        side sd{k, Eigen::Matrix<double, 3, 6>::Zero(), Eigen::Matrix<double, 6, 1>::Zero()};
+        sd.h.template block<1, 3>(0, 0) = sign * nn.transpose();
+        sd.h.template block<1, 3>(1, 0) = sign * t.transpose();
+        sd.h.template block<1, 3>(2, 0) = sign * s_.transpose();
+        sd.inv_m.template head<3>().setConstant(double(bodies_.inverse_mass[body]));
+        if constexpr (record_type::has_levers) {
+          const double lever = end == 0 ? double(c.levers.lever_a) : double(c.levers.lever_b);
+          sd.h.template block<1, 3>(1, 3) = -lever * s_.transpose();
+          sd.h.template block<1, 3>(2, 3) = lever * t.transpose();
+          sd.inv_m.template tail<3>().setConstant(double(bodies_.inverse_inertia[body]));
+        }
+        by_body[body].push_back(sd);
+      }
+    }
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (const auto& sides : by_body)
+      for (const side& x : sides)
+        for (const side& y : sides) {
+          const Eigen::Matrix3d block = x.h * x.inv_m.asDiagonal() * y.h.transpose();
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+              if (block(i, j) != 0.0)
+                triplets.emplace_back(int(3 * x.contact) + i, int(3 * y.contact) + j, block(i, j));
+        }
+    Eigen::SparseMatrix<double> w(Eigen::Index(3 * n), Eigen::Index(3 * n));
+    w.setFromTriplets(triplets.begin(), triplets.end());
+    solvers::local_problem out;
+    out.delassus = solvers::block_sparse_matrix::from_sparse(w);
+    out.free_velocity.resize(Eigen::Index(3 * n));
+    out.friction.resize(Eigen::Index(n));
+    for (std::size_t k = 0; k < n; ++k) {
+      out.free_velocity.template segment<3>(Eigen::Index(3 * k)) = free_local_[k].template cast<double>();
+      out.friction[Eigen::Index(k)] = double(records_[k].tangent.friction);
+    }
+    return out;
+  }
+
+  /// The impulses of the last step, stacked (n, t, s) per contact [N s].
+  [[nodiscard]] Eigen::VectorXd impulses() const requires(!is_compliant && record_type::has_tangent) {
+    Eigen::VectorXd r(Eigen::Index(3 * records_.size()));
+    for (std::size_t k = 0; k < records_.size(); ++k)
+      r.template segment<3>(Eigen::Index(3 * k)) = records_[k].impulse.template cast<double>();
+    return r;
   }
 
   /// Σ ½ m v² (+ ½ I ω²) [J].

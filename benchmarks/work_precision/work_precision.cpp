@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// Work-precision runs: error against wall time for reference problems with a known answer,
+// sweeping Δt, θ, solver tolerance, solver (Gauss–Seidel / Jacobi) and integrator (Moreau–Jean
+// against Hertz–Mindlin + velocity Verlet where both apply). One line per run:
+//   case=… integrator=… solver=… dt=… theta=… tol=… error=… wall_s=…
+// and the same rows in work_precision.csv (written to the working directory). Cases:
+//   rolling  — a sphere launched sliding on a plane (μ = 0.2): centre position at T = 2 t*,
+//              exact x = v0 t* − μ g t*²/2 + 5/7 v0 (T − t*), t* = 2 v0/(7 μ g).
+//   pile     — a 300-bead pile settled in a smooth tube: |floor reaction/weight − 1| at rest.
+//   bounce   — a sphere dropped on a plane with restitution 0.5 (Newton for Moreau–Jean,
+//              Tsuji-damped Hertz for Verlet): error of the apex height after the first
+//              bounce against e² h0.
+//   usage: work_precision [case]   (rolling | pile | bounce; default all)
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include <moreau/moreau.hpp>
+
+namespace {
+using clock_type = std::chrono::steady_clock;
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+std::ofstream csv;
+void row(const char* name, const char* integrator, const char* solver, double dt, double theta, double tol,
+         double error, double wall) {
+  std::printf("case=%s integrator=%s solver=%s dt=%.3g theta=%.2f tol=%.1e error=%.3e wall_s=%.4f\n", name, integrator,
+              solver, dt, theta, tol, error, wall);
+  std::fflush(stdout);
+  csv << name << ',' << integrator << ',' << solver << ',' << dt << ',' << theta << ',' << tol << ',' << error << ','
+      << wall << '\n';
+}
+
+// ---- rolling ------------------------------------------------------------------------
+void rolling() {
+  const double mu = 0.2, v0 = 1.0, r = 0.01, g = 9.81;
+  const double t_star = 2 * v0 / (7 * mu * g), T = 2 * t_star;
+  for (const double theta : {0.5, 1.0})
+    for (const double dt : {4e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5}) {
+      moreau::world<moreau::defaults<double>> w{{.contact_law = {.friction = mu}, .integrator = {.theta = theta}}};
+      const auto m = w.add_material({.density = 2500});
+      w.add(moreau::boundaries::plane<double>{}, m);
+      w.add_body({r}, {.position = {0, 0, r}, .velocity = {v0, 0, 0}, .material = m});
+      const auto t0 = clock_type::now();
+      moreau::integrate(w, dt, T);
+      const double wall = seconds_since(t0);
+      const double t = w.time();
+      const double exact = v0 * t_star - 0.5 * mu * g * t_star * t_star + 5.0 / 7.0 * v0 * (t - t_star);
+      row("rolling", "moreau_jean", "nlgs", dt, theta, 1.666e-4, std::abs(w.bodies().position[0].x() - exact) / exact, wall);
+    }
+}
+
+// ---- pile ---------------------------------------------------------------------------
+template <class Config>
+void pile_run(const char* solver_name, double tol, double dt, double relaxation) {
+  moreau::world<Config> w{{.contact_law = {.friction = 0.4},
+                           .solver = {.tolerance = tol, .sweeps_per_check = 10, .max_checks = 1000,
+                                      .relaxation = relaxation}}};
+  const auto grain = w.add_material({.density = 2500});
+  const auto tube = w.add_material({.density = 2500});
+  w.set_interaction(grain, tube, {.friction = 0.0, .restitution = 0.0});
+  const auto floor = w.add(moreau::boundaries::plane<double>{}, grain);
+  const double R = 0.01, r_min = 0.0006, r_max = 0.0012;
+  w.add(moreau::boundaries::cylinder<double>{.axis = {0, 0, 1}, .radius = R, .length = 0.2}, tube);
+  moreau::split_mix64 rng(7);
+  const double spacing = 2 * r_max + 2e-5;
+  int placed = 0;
+  for (int layer = 0; placed < 300; ++layer)
+    for (int i = -10; i <= 10 && placed < 300; ++i)
+      for (int j = -10; j <= 10 && placed < 300; ++j) {
+        const double shift = (layer % 2) * spacing / 2;
+        const moreau::vec3<double> x{i * spacing + shift, j * spacing + shift, r_max + 1e-5 + layer * spacing};
+        if (std::hypot(x.x(), x.y()) > R - r_max - 1e-5) continue;
+        w.add_body({r_min + (r_max - r_min) * rng.uniform()}, {.position = x, .material = grain});
+        ++placed;
+      }
+  double weight = 0;
+  for (double im : w.bodies().inverse_mass) weight += 9.81 / im;
+  const auto t0 = clock_type::now();
+  moreau::integrate(w, dt, 0.15);
+  double reaction = 0;
+  for (int k = 0; k < 20; ++k) {
+    w.step(dt);
+    reaction += w.wall_reaction(floor).z() / 20;
+  }
+  row("pile", "moreau_jean", solver_name, dt, 0.5, tol, std::abs(reaction / weight - 1), seconds_since(t0));
+}
+struct jacobi_config : moreau::defaults<double> {
+  using solver = moreau::solvers::projected_jacobi<>;
+};
+void pile() {
+  for (const double tol : {1e-2, 1e-3, 1e-4, 1e-5}) pile_run<moreau::defaults<double>>("nlgs", tol, 5e-4, 1.0);
+  for (const double dt : {2.5e-4, 1e-3}) pile_run<moreau::defaults<double>>("nlgs", 1e-4, dt, 1.0);
+  for (const double tol : {1e-2, 1e-3, 1e-4}) pile_run<jacobi_config>("jacobi", tol, 5e-4, 0.5);
+}
+
+// ---- bounce -------------------------------------------------------------------------
+struct hertz_verlet : moreau::defaults<double> {
+  using contact_law = moreau::contact::hertz_mindlin;
+  using integrator = moreau::integrators::velocity_verlet;
+};
+template <class Config, class Law>
+double apex_after_bounce(const Law& law, double dt, double h0, double r) {
+  moreau::world<Config> w{{.contact_law = law}};
+  const auto m = w.add_material({.density = 2500});
+  w.set_interaction(m, m, {.friction = 0.0, .restitution = 0.5});
+  w.add(moreau::boundaries::plane<double>{}, m);
+  w.add_body({r}, {.position = {0, 0, r + h0}, .material = m});
+  bool bounced = false;
+  double apex = 0;
+  for (long k = 0; k < 100000000; ++k) {
+    w.step(dt);
+    const double vz = w.bodies().velocity[0].z();
+    if (!bounced && vz > 0) bounced = true;
+    if (bounced) {
+      apex = std::max(apex, w.bodies().position[0].z() - r);
+      if (vz < 0) break;
+    }
+  }
+  return apex;
+}
+void bounce() {
+  const double h0 = 1e-3, r = 5e-4, exact = 0.25 * h0;
+  for (const double dt : {1e-3, 3e-4, 1e-4, 3e-5, 1e-5}) {
+    const auto t0 = clock_type::now();
+    const double apex = apex_after_bounce<moreau::defaults<double>>(
+        moreau::contact::signorini_coulomb::parameters{.friction = 0.0, .restitution = 0.5,
+                                                       .form = moreau::contact::impact::newton},
+        dt, h0, r);
+    row("bounce", "moreau_jean", "nlgs", dt, 0.5, 1.666e-4, std::abs(apex - exact) / exact, seconds_since(t0));
+  }
+  const moreau::contact::hertz_mindlin::parameters hm{.young_modulus = 1e8, .friction = 0.0, .restitution = 0.5};
+  const double t_rayleigh = moreau::contact::hertz_mindlin::critical_time_step(hm, 0, r, 2500);
+  for (const double fraction : {0.5, 0.2, 0.1, 0.05}) {
+    const auto t0 = clock_type::now();
+    const double apex = apex_after_bounce<hertz_verlet>(hm, fraction * t_rayleigh, h0, r);
+    row("bounce", "velocity_verlet", "hertz_mindlin", fraction * t_rayleigh, 0.0, 0.0, std::abs(apex - exact) / exact,
+        seconds_since(t0));
+  }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string which = argc > 1 ? argv[1] : "all";
+  csv.open("work_precision.csv");
+  csv << "case,integrator,solver,dt,theta,tol,error,wall_s\n";
+  if (which == "all" || which == "rolling") rolling();
+  if (which == "all" || which == "bounce") bounce();
+  if (which == "all" || which == "pile") pile();
+  return 0;
+}

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <moreau/moreau.hpp>
+
+using namespace moreau;
+
+// The assembled local problem of a step is the one the matrix-free solver solved: its
+// natural-map error at the world's impulses equals the solver's own, and W is symmetric with the records' diagonal (w_n, w_t, w_t).
+TEST_CASE("world::local_problem is the problem the matrix-free NLGS solved", "[scene][fclib]") {
+  world<defaults<double>> w{{.contact_law = {.friction = 0.4},
+                             .solver = {.tolerance = 1e-6, .sweeps_per_check = 5, .max_checks = 2000}}};
+  const auto m = w.add_material({.density = 2500});
+  w.add(boundaries::plane<double>{}, m);
+  split_mix64 rng(9);
+  for (int i = 0; i < 40; ++i)
+    w.add_body({0.01}, {.position = {0.05 * rng.uniform(), 0.05 * rng.uniform(), 0.01 + 0.1 * rng.uniform()},
+                        .velocity = {0.1 * rng.uniform(), 0, 0}, .material = m});
+  for (int k = 0; k < 300; ++k) w.step(1e-3);
+  const auto& rep = w.last_report();
+  REQUIRE(rep.contacts > 20);
+  const solvers::local_problem p = w.local_problem();
+  const Eigen::VectorXd r = w.impulses();
+  CHECK(p.contact_count() == rep.contacts);
+  CHECK(solvers::natural_map_error(p, r) == Approx(rep.solver.measures.natural_map_error).epsilon(1e-8).margin(1e-14));
+  const Eigen::SparseMatrix<double> W = p.delassus.to_sparse();
+  CHECK((Eigen::MatrixXd(W) - Eigen::MatrixXd(W).transpose()).norm() <= 1e-12 * Eigen::MatrixXd(W).norm());
+  for (std::size_t k = 0; k < p.contact_count(); ++k) {
+    const Eigen::Matrix3d d = p.delassus.diagonal_block(k);
+    CHECK(d(0, 1) == Approx(0).margin(1e-12 * d(0, 0)));
+    CHECK(d(0, 0) == Approx(1 / w.contacts()[k].inverse_w_n).epsilon(1e-12));
+    CHECK(d(1, 1) == Approx(1 / w.contacts()[k].tangent.inverse_w_t).epsilon(1e-12));
+    CHECK(d(2, 2) == Approx(d(1, 1)).epsilon(1e-12));
+  }
+}
