@@ -15,6 +15,8 @@ namespace moreau {
 
 /// Totals over a run: the sum of the step reports' costs and the worst accuracy seen.
 struct run_totals {
+  double energy_start = 0;  ///< kinetic + gravity potential energy before the first step [J]
+  double energy_end = 0;    ///< the same after the last step; the drop is what contacts and drag dissipated [J]
   double max_natural_map_error = 0;
   std::uint64_t contact_steps = 0;  ///< Σ contacts over steps
   std::uint64_t steps = 0;
@@ -65,6 +67,8 @@ inline void print_table(std::ostream& os, const run_totals& t) {
   line("worst solver error", num(t.max_solver_error));
   line("worst natural-map error", num(t.max_natural_map_error));
   line("worst interpenetration / r", num(t.max_interpenetration));
+  line("energy start -> end", num(t.energy_start) + " J -> " + num(t.energy_end) + " J (dissipated " +
+                                  num(t.energy_start - t.energy_end) + " J)");
   line("time: detection", phase(t.detection_seconds));
   line("time: free velocity+assembly", phase(t.free_velocity_seconds));
   line("time: solve", phase(t.solve_seconds) + ", checks " + num(t.check_seconds, "%.3f s"));
@@ -73,14 +77,27 @@ inline void print_table(std::ostream& os, const run_totals& t) {
   line("time: total", num(total, "%.3f s"));
 }
 
+/// The totals as one JSON object, for scripts.
+inline void print_json(std::ostream& os, const run_totals& t) {
+  os << "{\"steps\": " << t.steps << ", \"contact_steps\": " << t.contact_steps << ", \"iterations\": " << t.iterations
+     << ", \"unconverged_steps\": " << t.unconverged_steps << ", \"max_solver_error\": " << t.max_solver_error
+     << ", \"max_natural_map_error\": " << t.max_natural_map_error
+     << ", \"max_interpenetration\": " << t.max_interpenetration << ", \"energy_start_J\": " << t.energy_start
+     << ", \"energy_end_J\": " << t.energy_end << ", \"seconds\": {\"detection\": " << t.detection_seconds
+     << ", \"free_velocity\": " << t.free_velocity_seconds << ", \"solve\": " << t.solve_seconds
+     << ", \"checks\": " << t.check_seconds << ", \"update\": " << t.update_seconds
+     << ", \"observers\": " << t.observer_seconds << "}}\n";
+}
+
 /// One CSV header + row, for scripts.
 inline void print_csv(std::ostream& os, const run_totals& t, bool header = true) {
   if (header)
     os << "steps,contact_steps,iterations,unconverged_steps,max_solver_error,max_natural_map_error,"
-          "max_interpenetration,detection_s,free_velocity_s,solve_s,check_s,update_s,observer_s\n";
+          "max_interpenetration,energy_start_J,energy_end_J,detection_s,free_velocity_s,solve_s,check_s,update_s,"
+          "observer_s\n";
   os << t.steps << ',' << t.contact_steps << ',' << t.iterations << ',' << t.unconverged_steps << ','
      << t.max_solver_error << ',' << t.max_natural_map_error << ',' << t.max_interpenetration << ','
-     << t.detection_seconds << ',' << t.free_velocity_seconds << ',' << t.solve_seconds << ',' << t.check_seconds
+     << t.energy_start << ',' << t.energy_end << ',' << t.detection_seconds << ',' << t.free_velocity_seconds << ',' << t.solve_seconds << ',' << t.check_seconds
      << ',' << t.update_seconds << ',' << t.observer_seconds << '\n';
 }
 

@@ -23,6 +23,7 @@ run_totals integrate(World& world, double dt, double t_end, Observers&&... obser
   const double span = t_end - world.time();
   const auto steps = span > 0 ? static_cast<std::uint64_t>(std::llround(span / dt)) : 0u;
   run_totals totals;
+  totals.energy_start = world.kinetic_energy() + world.potential_energy();
   for (std::uint64_t k = 0; k < steps; ++k) {
     if constexpr (sizeof...(Observers) == 0) {
       totals.add(world.step(typename World::scalar(dt)));
@@ -34,6 +35,7 @@ run_totals integrate(World& world, double dt, double t_end, Observers&&... obser
       totals.add(r);
     }
   }
+  totals.energy_end = world.kinetic_energy() + world.potential_energy();
   return totals;
 }
 
