@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -28,6 +29,8 @@
 #include <moreau/jet/granulometry.hpp>
 #include <moreau/jet/phases.hpp>
 #include <moreau/jet/target_sensor.hpp>
+#include <moreau/post/gaussian_fit.hpp>
+#include <moreau/post/ring_pressure.hpp>
 #include <moreau/report/run_report.hpp>
 #include <moreau/scene/defaults.hpp>
 #include <moreau/scene/integrate.hpp>
@@ -81,7 +84,7 @@ struct jet_parameters {
   double stop_time = 1e-6;               ///< stopped beads are removed after this long [s]
   double end_time = 0.0;                 ///< flight time simulated [s]; 0 = (h + 2.5 H_s)/v0
   // Post-processing
-  ring_layout rings{};                   ///< Δr = 0.1 mm out to 2 mm
+  post::ring_grid rings{};               ///< Δr = 0.1 mm out to 2 mm
   std::uint64_t seed = 1;                ///< every random choice of the run flows from it [-]
 
   [[nodiscard]] double launch_velocity() const {
@@ -114,7 +117,7 @@ struct jet_parameters {
     require(settle_max_steps > 0, where, "settle_max_steps must be > 0", settle_max_steps);
     require(sink_radius > canon_diameter / 2, where, "sink_radius must exceed the canon radius", sink_radius);
     require(std::isfinite(end_time) && end_time >= 0, where, "end_time must be finite and >= 0", end_time);
-    rings.validate(where);
+    rings.validate();
   }
 };
 
@@ -311,6 +314,7 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   const auto t_flight = std::chrono::steady_clock::now();
   run.sensor.emplace(target, vec3<double>{0, 0, -p.standoff}, p.rings);
   detail::jet_sinks sinks(p, v0, r_max);
+  run.flight.energy_start = w.kinetic_energy() + w.potential_energy();
   const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
   for (std::uint64_t k = 0; k < steps && w.body_count() > 0; ++k) {
     step_report r = w.step(run.time_step);
@@ -321,7 +325,114 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
     run.flight.add(r);
   }
   run.flight_seconds = detail::seconds_since(t_flight);
+  run.flight.energy_end = w.kinetic_energy() + w.potential_energy();
   return run;
+}
+
+/// Step 8–9 of one run: plateau window, ring pressures, Gaussian fit with F forced (ring 0 out),
+/// the predictors of eq. 5 and of mass conservation, the momentum balance, the window sensitivity.
+struct jet_result {
+  post::plateau_window window{};           ///< stabilized window of F(t) (find_plateau, ±10 % band)
+  post::ring_pressure_profile profile{};   ///< P̄_i and F̄ over the window
+  post::gaussian_fit_result fit{};         ///< rG, Pmax, correlation
+  double mixture_density = 0;              ///< ρ_mix of the sample [kg/m³]
+  double force_eq5 = 0;                    ///< ρ_mix S v0² exp(−2h/λ̄) [N]
+  double force_mass_conservation = 0;      ///< ρ_mix S v0² exp(−h/λ̄) [N]
+  double momentum_balance = 0;             ///< F̄ / (ρ_mix S v0 · v0 exp(−h/λ̄)) [-]
+  post::window_sensitivity_report gaussian_radius_sensitivity{};  ///< rG with the window ±30 %
+  post::window_sensitivity_report peak_pressure_sensitivity{};    ///< Pmax with the window ±30 %
+};
+
+/// How the stabilized window is found on F(t) of a jet run. F per step is a sum of single
+/// bead impacts (a few hundred beads: ±20 % noise over a microsecond), so it is smoothed over
+/// several bead transit times d̄/v0 before the flatness test, and only the part above
+/// `active_fraction` of its maximum is eligible: otherwise the long tail of a few beads resting
+/// on the target would be the "longest flat run". The profile is then averaged over the raw
+/// impulses of the window; window_sensitivity reports how much rG and Pmax move with it.
+struct window_rule {
+  double transit_times = 6.0;      ///< moving average length in bead transits d̄/v0 (≈ 3.4 µs by default) [-]
+  double relative_band = 0.15;     ///< the smoothed F stays within ±15 % of one level [-]
+  double active_fraction = 0.25;   ///< F_smoothed must exceed this × its maximum [-]
+};
+
+[[nodiscard]] inline jet_result analyze(const jet_run& run, const window_rule& rule = {},
+                                        const post::gaussian_fit_parameters& fit = {}) {
+  const target_sensor& sensor = *run.sensor;
+  require(sensor.step_count() >= 2, "moreau::jet::analyze", "the run recorded too few steps", sensor.step_count());
+  jet_result out;
+  const double mean_diameter = 0.5 * (run.parameters.bead_diameter_min + run.parameters.bead_diameter_max);
+  const auto samples = static_cast<std::size_t>(
+      std::max(1.0, std::round(rule.transit_times * mean_diameter / (run.exit_velocity * run.time_step))));
+  // Mask the inactive part: find_plateau breaks runs at non-positive samples.
+  std::vector<double> masked = sensor.forces();
+  {
+    std::vector<double> smooth(masked.size(), 0.0);
+    double sum = 0, peak = 0;
+    for (std::size_t i = 0; i < masked.size(); ++i) {
+      sum += masked[i];
+      if (i >= samples) sum -= masked[i - samples];
+      smooth[i] = sum / double(std::min(i + 1, samples));
+      peak = std::max(peak, smooth[i]);
+    }
+    require(peak > 0, "moreau::jet::analyze", "no force reached the target; peak force", peak);
+    for (std::size_t i = 0; i < masked.size(); ++i)
+      if (smooth[i] < rule.active_fraction * peak) masked[i] = 0.0;
+  }
+  out.window = post::find_plateau(sensor.times(), masked,
+                                  {.moving_average_samples = samples, .relative_band = rule.relative_band});
+  // The sensor stamps each step at its end; the window covers the steps first..last.
+  const double t_a = sensor.times()[out.window.first] - run.time_step;
+  const double t_b = sensor.times()[out.window.last];
+  out.profile = sensor.profile(t_a, t_b);
+  out.fit = post::fit_gaussian(out.profile, fit);
+  out.mixture_density = run.sample.phases.mixture_density;
+  const double lambda = run.sample.mean_drag_length, h = run.parameters.standoff, v0 = run.exit_velocity;
+  out.force_eq5 = post::jet_force_eq5(out.mixture_density, run.canon_area, v0, h, lambda);
+  out.force_mass_conservation = post::jet_force_mass_conservation(out.mixture_density, run.canon_area, v0, h, lambda);
+  out.momentum_balance = out.profile.mean_force / out.force_mass_conservation;
+  const double t_min = sensor.times().front() - run.time_step, t_max = sensor.times().back();
+  const auto fit_on = [&](double a, double b) { return post::fit_gaussian(sensor.profile(a, b), fit); };
+  out.gaussian_radius_sensitivity = post::window_sensitivity(
+      t_a, t_b, [&](double a, double b) { return fit_on(a, b).gaussian_radius; }, 0.3, t_min, t_max);
+  out.peak_pressure_sensitivity = post::window_sensitivity(
+      t_a, t_b, [&](double a, double b) { return fit_on(a, b).peak_pressure; }, 0.3, t_min, t_max);
+  return out;
+}
+
+/// Mean and sample standard deviation of one quantity over an ensemble.
+struct spread {
+  double mean = 0;
+  double standard_deviation = 0;
+};
+
+/// The same point run with several seeds (MODEL.md §7: "ensembles of independent samples").
+struct ensemble_result {
+  std::vector<jet_result> runs;
+  spread force, gaussian_radius, peak_pressure, correlation_percent;
+};
+
+[[nodiscard]] inline ensemble_result run_ensemble(jet_parameters p, std::span<const std::uint64_t> seeds) {
+  require(!seeds.empty(), "moreau::jet::run_ensemble", "needs at least one seed; count", seeds.size());
+  ensemble_result e;
+  for (const std::uint64_t seed : seeds) {
+    p.seed = seed;
+    e.runs.push_back(analyze(run_jet(p)));
+  }
+  const auto stats = [&](auto field) {
+    spread s;
+    for (const auto& r : e.runs) s.mean += field(r) / double(e.runs.size());
+    if (e.runs.size() > 1) {
+      double ss = 0;
+      for (const auto& r : e.runs) ss += (field(r) - s.mean) * (field(r) - s.mean);
+      s.standard_deviation = std::sqrt(ss / double(e.runs.size() - 1));
+    }
+    return s;
+  };
+  e.force = stats([](const jet_result& r) { return r.profile.mean_force; });
+  e.gaussian_radius = stats([](const jet_result& r) { return r.fit.gaussian_radius; });
+  e.peak_pressure = stats([](const jet_result& r) { return r.fit.peak_pressure; });
+  e.correlation_percent = stats([](const jet_result& r) { return r.fit.correlation_percent; });
+  return e;
 }
 
 }  // namespace moreau::jet
