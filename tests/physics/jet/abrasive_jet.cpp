@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numeric>
+
+#include <moreau/jet.hpp>
+
+using namespace moreau;
+
+// Eq. M: with the corrected water-bead density the sample's mean density is exactly
+// Cv ρ_ab + (1 − Cv) ρ_w, and the abrasive subset keeps the parent granulometry (KS test).
+TEST_CASE("phase assignment: mixture density exact, abrasive granulometry = parent", "[jet][phases]") {
+  const auto d = jet::sample_diameters(jet::uniform_by_number{0.12e-3, 0.24e-3}, 4000, 5);
+  std::vector<double> radii;
+  double bead_volume = 0;
+  for (const double x : d) {
+    radii.push_back(x / 2);
+    bead_volume += math::pi<double> / 6 * x * x * x;
+  }
+  const double V = bead_volume / 0.6;  // φ = 0.6
+  const double one_bead = math::pi<double> / 6 * std::pow(0.24e-3, 3) / V;  // the granularity of Cv
+  for (const double cv : {0.0, 0.01, 0.05, 0.2}) {
+    CAPTURE(cv);
+    const auto a = jet::assign_phases(radii, V, {.abrasive_volume_ratio = cv, .seed = 3});
+    CHECK(a.achieved_volume_ratio == Approx(cv).margin(0.5 * one_bead));  // the closest draw
+    double mass = 0;
+    for (std::size_t i = 0; i < radii.size(); ++i) {
+      const double v = 4.0 / 3.0 * math::pi<double> * std::pow(radii[i], 3);
+      mass += v * (a.is_abrasive[i] ? 4100.0 : a.water_bead_density);
+    }
+    CHECK(mass / V == Approx(a.achieved_volume_ratio * 4100 + (1 - a.achieved_volume_ratio) * 1000).epsilon(1e-12));
+    // A random subset passes the 5 % KS test 95 % of the time; a biased pick (say, the large
+    // beads first) would give a distance of several critical values.
+    CHECK(a.ks_distance < 1.5 * std::max(a.ks_critical, 1e-300) + (cv == 0.0 ? 1.0 : 0.0));
+    if (cv == 0.0) CHECK(a.water_bead_density == Approx(1000.0 / 0.6).epsilon(1e-12));
+  }
+  CHECK_THROWS_AS(jet::assign_phases(radii, V, {.abrasive_volume_ratio = 1.2}), moreau::error);
+}
+
+// The whole model on a short column (≈ 2.5 mm, ~190 beads) at h = 2 mm: the mean force on the
+// target matches the momentum flux ρ_mix S v0 v(h) within 10 % (MODEL.md §8.2 check 5: 0.95
+// here, 0.98 for the demo's 4 mm column), the footprint is Gaussian-like (correlation > 90 %) with rG of
+// the order of the canon radius, and every step converged.
+TEST_CASE("the AWJ model on a short column: momentum balance and a Gaussian footprint", "[jet][physics]") {
+  jet::jet_parameters p;
+  p.column_height = 2.5e-3;
+  p.standoff = 2e-3;
+  p.sweeps_per_check = 10;
+  const auto run = jet::run_jet(p);
+  const auto r = jet::analyze(run);
+  INFO("beads " << run.sample.beads << " F " << r.profile.mean_force << " balance " << r.momentum_balance << " rG "
+                << r.fit.gaussian_radius << " corr " << r.fit.correlation_percent);
+  CHECK(run.sample.beads > 150);
+  CHECK(run.sample.packing_fraction > 0.45);
+  CHECK(run.sample.packing_fraction < 0.65);
+  CHECK(r.momentum_balance == Approx(1.0).epsilon(0.10));
+  CHECK(r.fit.correlation_percent > 90.0);
+  CHECK(r.fit.gaussian_radius > 0.5 * p.canon_diameter / 2);
+  CHECK(r.fit.gaussian_radius < 3.0 * p.canon_diameter / 2);
+  CHECK(r.fit.peak_pressure == Approx(r.profile.mean_force / (math::pi<double> * std::pow(r.fit.gaussian_radius, 2))));
+  CHECK(run.flight.unconverged_steps == 0);
+  CHECK(run.flight.max_interpenetration < 1e-3);
+  // Eq. 5 and its mass-conservation variant differ by exp(−h/λ̄) exactly.
+  CHECK(r.force_eq5 / r.force_mass_conservation == Approx(std::exp(-p.standoff / run.sample.mean_drag_length)));
+}
+
+// Bad jet parameters are refused with the value named.
+TEST_CASE("jet parameters are validated", "[jet][bad_input]") {
+  jet::jet_parameters p;
+  p.bead_diameter_max = 1e-3;
+  CHECK_THROWS_WITH(jet::run_jet(p), Catch::Matchers::Contains("bead_diameter_max must be < canon_diameter"));
+  p = {};
+  p.standoff = -1e-3;
+  CHECK_THROWS_WITH(jet::run_jet(p), Catch::Matchers::Contains("standoff must be finite and >= 0 (got -0.001)"));
+  p = {};
+  p.pressure = 0;
+  CHECK_THROWS_WITH(jet::run_jet(p), Catch::Matchers::Contains("pressure must be finite and > 0 (got 0)"));
+}
