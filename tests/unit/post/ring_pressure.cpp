@@ -18,7 +18,7 @@ constexpr double pi = 3.141592653589793;
 
 }  // namespace
 
-TEST_CASE("ring_grid: rings [iΔr, (i+1)Δr) out to r_max with areas π(r_{i+1}² − r_i²)", "[post][ring_pressure]") {
+TEST_CASE("ring_grid: rings iΔr ≤ r < (i+1)Δr out to r_max with areas π(r_{i+1}² − r_i²)", "[post][ring_pressure]") {
   // Δr = 0.1 mm to 2 mm gives 20 rings; their areas add up to π r_max²; edges belong to the outer ring.
   const ring_grid g{0.1e-3, 2e-3};
   REQUIRE(g.ring_count() == 20);
