@@ -37,8 +37,8 @@
 // sphere that offers no vertex at r is not asked again for radii ≥ r until a smaller sphere
 // comes (it is "parked": deep pockets only fines fit); one that offers none at r nor at the
 // smallest and largest radii still to come is retired for good (buried). So the chosen vertex is
-// valid and touches 3 supports, but may be slightly higher than the true lowest (measured: 52 of
-// 58 exact, worst 0.13 r above, in tests/unit/jet/deposit.cpp).
+// valid and touches 3 supports, but may be slightly higher than the true lowest (measured against
+// brute force, 50 beads in R = 0.5 mm: 44 of 48 exact, worst 0.13 r above).
 // enable_exact_search: every live entry is rebuilt at each new radius and none is parked, so the
 // lowest vertex is exact (only retirement stays heuristic); the cost grows with the live spheres
 // (0.4 s for the 300 beads of the reference scene, 5 s for 3000 in the canon).

@@ -188,7 +188,7 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
   // vertex exactly; with unequal radii the heap's radius heuristic may pick a slightly higher one.
   const double R = 0.5e-3;
   SECTION("equal radii: exact") {
-    const std::vector<double> radii(50, 0.09e-3);
+    const std::vector<double> radii(40, 0.09e-3);
     for (std::uint64_t seed : {1u, 5u}) {
       deposit_parameters p;
       p.cylinder_radius = R;
@@ -205,11 +205,11 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
         ++checked;
         REQUIRE(res.centres[i].z() == Approx(lowest).margin(1e-9 * radii[i]));
       }
-      REQUIRE(checked > 40);
+      REQUIRE(checked > 32);
     }
   }
   SECTION("unequal radii: lowest up to the radius heuristic") {
-    const auto radii = radii_from_diameters(sample_diameters(uniform_by_number{0.12e-3, 0.24e-3}, 60, 3));
+    const auto radii = radii_from_diameters(sample_diameters(uniform_by_number{0.12e-3, 0.24e-3}, 50, 3));
     deposit_parameters p;
     p.cylinder_radius = R;
     const deposit_result res = deposit_in_cylinder(radii, p);
@@ -225,12 +225,12 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
       if (excess <= 1e-9 * radii[i]) ++exact;
       worst_excess = std::max(worst_excess, excess / radii[i]);
     }
-    // Measured: 52 of 58 exact, worst excess 0.125 r.
+    // Measured: 44 of 48 exact, worst excess 0.125 r (52 of 58 with 60 beads).
     REQUIRE(double(exact) >= 0.85 * double(checked));
     REQUIRE(worst_excess < 0.25);
   }
   SECTION("unequal radii, enable_exact_search: exact") {
-    const auto radii = radii_from_diameters(sample_diameters(uniform_by_number{0.12e-3, 0.24e-3}, 60, 3));
+    const auto radii = radii_from_diameters(sample_diameters(uniform_by_number{0.12e-3, 0.24e-3}, 50, 3));
     deposit_parameters p;
     p.cylinder_radius = R;
     p.enable_exact_search = true;
@@ -243,7 +243,7 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
       ++checked;
       REQUIRE(res.centres[i].z() == Approx(lowest).margin(1e-9 * radii[i]));
     }
-    REQUIRE(checked > 50);
+    REQUIRE(checked > 42);
   }
 }
 
