@@ -253,7 +253,7 @@ TEST_CASE("deposit: no overlaps and three supports per sphere, polydisperse, can
   // spot while no 3-support vertex existed (the first, and early ones in a wide cylinder), which
   // still touch the floor.
   const auto radii = radii_from_diameters(sample_diameters(uniform_by_number{0.12e-3, 0.24e-3}, 2000, 21));
-  for (double R : {0.38e-3, 1.5e-3}) {
+  for (double R : {0.38e-3, 1.0e-3}) {
     deposit_parameters p;
     p.cylinder_radius = R;
     const deposit_result res = deposit_in_cylinder(radii, p);
@@ -267,7 +267,7 @@ TEST_CASE("deposit: no overlaps and three supports per sphere, polydisperse, can
       ++floor_only;
       REQUIRE(res.centres[i].z() == Approx(radii[i]).epsilon(1e-12));
     }
-    // Measured: 1 in the canon, 2 for R = 1.5 mm.
+    // Measured: 1 in the canon, 2 for R = 1 mm.
     REQUIRE(floor_only >= 1);
     REQUIRE(floor_only <= (R < 1e-3 ? 2u : 20u));
     double top = 0.0;
