@@ -6,7 +6,8 @@
 // and the same rows in work_precision.csv (written to the working directory). Cases:
 //   rolling  — a sphere launched sliding on a plane (μ = 0.2): centre position at T = 2 t*,
 //              exact x = v0 t* − μ g t*²/2 + 5/7 v0 (T − t*), t* = 2 v0/(7 μ g).
-//   pile     — a 300-bead pile settled in a smooth tube: |floor reaction/weight − 1| at rest.
+//   pile     — one cold-start solve of a 300-bead pile settled in a smooth tube:
+//              |floor reaction/weight − 1|, for tolerances and both solvers.
 //   bounce   — a sphere dropped on a plane with restitution 0.5 (Newton for Moreau–Jean,
 //              Tsuji-damped Hertz for Verlet): error of the apex height after the first
 //              bounce against e² h0.
@@ -17,6 +18,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <moreau/moreau.hpp>
 
@@ -56,11 +58,9 @@ void rolling() {
 }
 
 // ---- pile ---------------------------------------------------------------------------
-template <class Config>
-void pile_run(const char* solver_name, double tol, double dt, double relaxation) {
-  moreau::world<Config> w{{.contact_law = {.friction = 0.4},
-                           .solver = {.tolerance = tol, .sweeps_per_check = 10, .max_checks = 1000,
-                                      .relaxation = relaxation}}};
+// One solve of a settled pile from a cold start (positions of a pile settled once, velocities
+// zero): the floor reaction against the weight, for a sweep of tolerances and both solvers.
+template <class W> moreau::wall_handle build_pile(W& w) {
   const auto grain = w.add_material({.density = 2500});
   const auto tube = w.add_material({.density = 2500});
   w.set_interaction(grain, tube, {.friction = 0.0, .restitution = 0.0});
@@ -79,24 +79,34 @@ void pile_run(const char* solver_name, double tol, double dt, double relaxation)
         w.add_body({r_min + (r_max - r_min) * rng.uniform()}, {.position = x, .material = grain});
         ++placed;
       }
-  double weight = 0;
-  for (double im : w.bodies().inverse_mass) weight += 9.81 / im;
-  const auto t0 = clock_type::now();
-  moreau::integrate(w, dt, 0.15);
-  double reaction = 0;
-  for (int k = 0; k < 20; ++k) {
-    w.step(dt);
-    reaction += w.wall_reaction(floor).z() / 20;
-  }
-  row("pile", "moreau_jean", solver_name, dt, 0.5, tol, std::abs(reaction / weight - 1), seconds_since(t0));
+  return floor;
 }
 struct jacobi_config : moreau::defaults<double> {
   using solver = moreau::solvers::projected_jacobi<>;
 };
+template <class Config>
+void pile_solve(const std::vector<moreau::vec3<double>>& settled, const char* solver_name, double tol, double relaxation) {
+  moreau::world<Config> w{{.contact_law = {.friction = 0.4},
+                           .solver = {.tolerance = tol, .sweeps_per_check = 10, .max_checks = 20000,
+                                      .relaxation = relaxation}}};
+  const auto floor = build_pile(w);
+  for (std::size_t i = 0; i < settled.size(); ++i) w.bodies().position[i] = settled[i];
+  double weight = 0;
+  for (double im : w.bodies().inverse_mass) weight += 9.81 / im;
+  const auto t0 = clock_type::now();
+  w.step(5e-4);
+  const double wall = seconds_since(t0);
+  row("pile", "moreau_jean", solver_name, 5e-4, 0.5, tol, std::abs(w.wall_reaction(floor).z() / weight - 1), wall);
+}
 void pile() {
-  for (const double tol : {1e-2, 1e-3, 1e-4, 1e-5}) pile_run<moreau::defaults<double>>("nlgs", tol, 5e-4, 1.0);
-  for (const double dt : {2.5e-4, 1e-3}) pile_run<moreau::defaults<double>>("nlgs", 1e-4, dt, 1.0);
-  for (const double tol : {1e-2, 1e-3, 1e-4}) pile_run<jacobi_config>("jacobi", tol, 5e-4, 0.5);
+  moreau::world<moreau::defaults<double>> settle{
+      {.contact_law = {.friction = 0.4}, .solver = {.tolerance = 1e-3, .sweeps_per_check = 10, .max_checks = 500}}};
+  build_pile(settle);
+  moreau::integrate(settle, 5e-4, 0.3);
+  settle.parameters().solver.tolerance = 1e-6;
+  moreau::integrate(settle, 5e-4, 0.32);
+  for (const double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) pile_solve<moreau::defaults<double>>(settle.bodies().position, "nlgs", tol, 1.0);
+  for (const double tol : {1e-2, 1e-3, 1e-4}) pile_solve<jacobi_config>(settle.bodies().position, "jacobi", tol, 0.5);
 }
 
 // ---- bounce -------------------------------------------------------------------------
