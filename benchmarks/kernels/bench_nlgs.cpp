@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// NLGS kernel cost on dense settled packings of N spheres (Coulomb μ = 0.3, rotation):
+// NLGS kernel cost on dense settled packings of N spheres (common/dense_packing.hpp;
+// Coulomb μ = 0.3, rotation):
 // ns per contact per sweep (checks excluded) and sweeps to reach QM/16 1e-4 from the warm
 // start. One line per N:  bodies=… contacts=… ns_per_contact_sweep=… sweeps_to_1e-4=…
 #include <cstdio>
@@ -15,10 +16,14 @@ int main(int argc, char** argv) {
   for (const std::size_t n : sizes) {
     moreau::world<moreau::defaults<double>> w{{.contact_law = {.friction = 0.3},
                                                .solver = {.tolerance = 1e-4, .sweeps_per_check = 10, .max_checks = 100}}};
-    moreau::bench::fill_fcc_box(w, n, r);
-    for (int k = 0; k < 30; ++k) w.step(dt);  // settle the lattice into its contact network
+    moreau::bench::fill_deposit(w, n, r);
+    for (int k = 0; k < 30; ++k) w.step(dt);  // warm the contact network up under gravity
+    // Sweeps to QM/16 1e-4 from the warm start, checked after every sweep.
+    w.parameters().solver = {.tolerance = 1e-4, .sweeps_per_check = 1, .max_checks = 10000};
+    const int sweeps_to_tol = w.step(dt).solver.iterations;
+    const bool converged = w.last_report().solver.converged;
     // Fixed work: 50 sweeps then one check (tolerance unreachable), to time the sweep itself.
-    w.parameters().solver = {.tolerance = 1e-300, .sweeps_per_check = 50, .max_checks = 1};
+    w.parameters().solver = {.tolerance = 1e-300, .sweeps_per_check = 50, .max_checks = 1, .check_after_first_sweep = false};
     double best_ns = 1e300;
     std::size_t contacts = 0;
     for (int rep = 0; rep < 3; ++rep) {
@@ -27,11 +32,8 @@ int main(int argc, char** argv) {
       const double ns = (s.solve_seconds - s.solver.check_seconds) * 1e9 / (50.0 * double(s.contacts));
       best_ns = std::min(best_ns, ns);
     }
-    // Sweeps to QM/16 1e-4 from the warm start, checked after every sweep.
-    w.parameters().solver = {.tolerance = 1e-4, .sweeps_per_check = 1, .max_checks = 10000};
-    const auto& s = w.step(dt);
     std::printf("bodies=%zu contacts=%zu ns_per_contact_sweep=%.1f sweeps_to_1e-4=%d converged=%d\n", w.body_count(),
-                contacts, best_ns, s.solver.iterations, int(s.solver.converged));
+                contacts, best_ns, sweeps_to_tol, int(converged));
     std::fflush(stdout);
   }
 }

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   for (const std::size_t n : sizes) {
     moreau::world<moreau::defaults<double>> w{{.contact_law = {.friction = 0.3},
                                                .solver = {.tolerance = 1e-4, .sweeps_per_check = 10, .max_checks = 100}}};
-    moreau::bench::fill_fcc_box(w, n, r);
+    moreau::bench::fill_deposit(w, n, r);
     for (int k = 0; k < 30; ++k) w.step(dt);
     moreau::run_totals t;
     for (int k = 0; k < steps; ++k) t.add(w.step(dt));
