@@ -58,8 +58,8 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     if (problem.size() == 0) return report;
     using T = typename contact::contact_problem<Record>::scalar;
     const T omega = T(params.relaxation);
-    for (int check = 0; check < params.max_checks; ++check) {
-      const int sweeps = check == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;
+    for (int block = 0; block < params.max_checks; ++block) {
+      const int sweeps = block == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;
       for (int sweep = 0; sweep < sweeps; ++sweep) {
         if (omega == T(1))
           sweep_once<false>(problem, omega);
@@ -67,15 +67,22 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
           sweep_once<true>(problem, omega);
       }
       report.iterations += sweeps;
-      const auto t0 = std::chrono::steady_clock::now();
-      report.measures = measure(problem);
-      report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      ++report.checks;
-      report.error = Criterion::error(report.measures);
-      report.converged = Criterion::converged(report.measures, params.tolerance);
-      if (report.converged) break;
+      if (check(problem, params.tolerance, report)) break;
     }
     return report;
+  }
+
+  /// One convergence check: measures at the current impulses, the criterion, its cost.
+  /// Returns whether the criterion holds. Shared by the Jacobi solver.
+  template <class Record>
+  static bool check(const contact::contact_problem<Record>& problem, double tolerance, solve_report& report) {
+    const auto t0 = std::chrono::steady_clock::now();
+    report.measures = measure(problem);
+    report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++report.checks;
+    report.error = Criterion::error(report.measures);
+    report.converged = Criterion::converged(report.measures, tolerance);
+    return report.converged;
   }
 
   /// Both families of convergence measures at the current impulses, without changing them.

@@ -7,7 +7,6 @@
 // body) in dense packings (default 0.2). Same criteria, checks and report as Gauss–Seidel.
 #pragma once
 
-#include <chrono>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -51,7 +50,7 @@ template <class Criterion = criteria::qm16> class projected_jacobi {
     auto& next = scratch<impulse>();
     next.resize(problem.size());
     const T omega = T(params.relaxation);
-    for (int check = 0; check < params.max_checks; ++check) {
+    for (int block = 0; block < params.max_checks; ++block) {
       for (int sweep = 0; sweep < params.sweeps_per_check; ++sweep) {
         for (std::size_t k = 0; k < problem.size(); ++k) {
           const Record& c = problem.contacts[k];
@@ -65,13 +64,7 @@ template <class Criterion = criteria::qm16> class projected_jacobi {
         }
       }
       report.iterations += params.sweeps_per_check;
-      const auto t0 = std::chrono::steady_clock::now();
-      report.measures = nonlinear_gauss_seidel<Criterion>::measure(problem);
-      report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      ++report.checks;
-      report.error = Criterion::error(report.measures);
-      report.converged = Criterion::converged(report.measures, params.tolerance);
-      if (report.converged) break;
+      if (nonlinear_gauss_seidel<Criterion>::check(problem, params.tolerance, report)) break;
     }
     return report;
   }

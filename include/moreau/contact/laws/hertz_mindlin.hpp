@@ -31,23 +31,16 @@ struct hertz_mindlin {
     double friction = 0.3;        ///< Coulomb μ for unset pairs [-]
     double restitution = 0.5;     ///< e ∈ [0, 1] for unset pairs [-]
   };
-  struct pair_parameters {
-    double friction = 0.3;     ///< μ [-]
-    double restitution = 0.5;  ///< e [-]
-  };
+  using pair_parameters = frictional_pair;
 
   [[nodiscard]] static pair_parameters pair_defaults(const parameters& p) noexcept { return {p.friction, p.restitution}; }
   static void validate(const parameters& p, std::string_view where) {
     require_positive(p.young_modulus, where, "young_modulus");
     require(p.poisson_ratio > -1.0 && p.poisson_ratio < 0.5, where, "poisson_ratio must lie in (-1, 0.5)",
             p.poisson_ratio);
-    detail::check_friction(p.friction, where);
-    detail::check_restitution(p.restitution, where);
+    pair_defaults(p).validate(where);
   }
-  static void validate(const pair_parameters& p, std::string_view where) {
-    detail::check_friction(p.friction, where);
-    detail::check_restitution(p.restitution, where);
-  }
+  static void validate(const pair_parameters& p, std::string_view where) { p.validate(where); }
   [[nodiscard]] static double friction_of(const pair_parameters& p) noexcept { return p.friction; }
 
   [[nodiscard]] static double effective_young(const parameters& p) noexcept {

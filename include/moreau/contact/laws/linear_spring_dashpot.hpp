@@ -27,23 +27,16 @@ struct linear_spring_dashpot {
     double friction = 0.3;              ///< Coulomb μ for unset pairs [-]
     double restitution = 0.5;           ///< e ∈ [0, 1] for unset pairs [-]
   };
-  struct pair_parameters {
-    double friction = 0.3;     ///< μ [-]
-    double restitution = 0.5;  ///< e [-]
-  };
+  using pair_parameters = frictional_pair;
 
   [[nodiscard]] static pair_parameters pair_defaults(const parameters& p) noexcept { return {p.friction, p.restitution}; }
   static void validate(const parameters& p, std::string_view where) {
     require_positive(p.normal_stiffness, where, "normal_stiffness");
     require(p.tangential_ratio >= 0 && std::isfinite(p.tangential_ratio), where,
             "tangential_ratio must be finite and >= 0", p.tangential_ratio);
-    detail::check_friction(p.friction, where);
-    detail::check_restitution(p.restitution, where);
+    pair_defaults(p).validate(where);
   }
-  static void validate(const pair_parameters& p, std::string_view where) {
-    detail::check_friction(p.friction, where);
-    detail::check_restitution(p.restitution, where);
-  }
+  static void validate(const pair_parameters& p, std::string_view where) { p.validate(where); }
   [[nodiscard]] static double friction_of(const pair_parameters& p) noexcept { return p.friction; }
 
   /// overlap δ ≥ 0, overlap rate δ̇ = −u_n, u_t the tangential relative velocity, ξ the history.

@@ -24,22 +24,15 @@ struct signorini_coulomb {
     double restitution = 0.0;      ///< Newton e ∈ [0, 1] (used by impact::newton only) [-]
     impact form = impact::inelastic;  ///< IQS (gap-activated, e = 0) or Newton restitution
   };
-  struct pair_parameters {
-    double friction = 0.3;     ///< μ of this material pair [-]
-    double restitution = 0.0;  ///< e of this material pair [-]
-  };
+  using pair_parameters = frictional_pair;
 
   [[nodiscard]] static pair_parameters pair_defaults(const parameters& p) noexcept {
     return {p.friction, p.restitution};
   }
   static void validate(const parameters& p, std::string_view where) {
-    detail::check_friction(p.friction, where);
-    detail::check_restitution(p.restitution, where);
+    pair_defaults(p).validate(where);
   }
-  static void validate(const pair_parameters& p, std::string_view where) {
-    detail::check_friction(p.friction, where);
-    detail::check_restitution(p.restitution, where);
-  }
+  static void validate(const pair_parameters& p, std::string_view where) { p.validate(where); }
   [[nodiscard]] static double friction_of(const pair_parameters& p) noexcept { return p.friction; }
   static bool normal_bias(const pair_parameters& pair, const parameters& p, double gap, double u_n_begin,
                           double inv_dt, double& bias) noexcept {
