@@ -75,6 +75,8 @@ template <std::floating_point T> struct polyhedron_scratch {
   std::vector<T> offsets_a, offsets_b;
   std::vector<vec3<T>> polygon, clipped;
   std::vector<manifold_point<T>> candidates;
+  std::vector<std::array<vec3<T>, 3>> arcs_b;
+  std::vector<int> near_a, near_b;
 };
 template <std::floating_point T> polyhedron_scratch<T>& scratch() {
   thread_local polyhedron_scratch<T> s;
@@ -175,7 +177,7 @@ template <std::floating_point T>
     if (d <= alert) c.push_back({vec3<T>(x - d / 2 * n), d});
   }
   if (c.empty()) return std::nullopt;
-  contact_manifold<T> m;
+  contact_manifold<T> m{};
   detail::reduce_to_manifold(c, n, m);
   return m;
 }
@@ -222,7 +224,7 @@ template <std::floating_point T>
   c.clear();
   for (int i = 0; i < count; ++i)
     if (at(i).n.dot(n) >= cos_max) c.push_back({vec3<T>(at(i).x - at(i).gap / 2 * at(i).n), at(i).gap});
-  contact_manifold<T> m;
+  contact_manifold<T> m{};
   detail::reduce_to_manifold(c, n, m);
   return m;
 }
@@ -279,7 +281,7 @@ template <std::floating_point T>
     gap = dist - radius_b;
   }
   if (!(gap <= alert)) return std::nullopt;
-  contact_manifold<T> m;
+  contact_manifold<T> m{};
   m.normal = pose_a.orientation * n_body;
   m.points[0] = {vec3<T>(centre_b + (radius_b + gap / 2) * m.normal), gap};
   m.point_count = 1;
@@ -333,24 +335,48 @@ template <std::floating_point T>
   // difference a − b). Arc of edge a: normals (u1, u2); of edge b: (−v1, −v2). With
   // e = u2×u1, f = w2×w1 (w = −v): cross iff (w1·e)(w2·e) < 0, (u1·f)(u2·f) < 0 and
   // (w1·e)(u2·f) > 0. Axis N = ea × eb / ‖·‖ pointing out of a, sep = N·(x_b − x_a).
+  // Pruning (exact for the result): an edge pair can beat the face axes only with
+  // sep_e ≥ sep_f := max(sep_a, sep_b); its edges then pass within |sep_e| ≤ m := max(alert, −sep_f)
+  // of each other (they touch once moved apart along the axis), so an edge of a farther than
+  // r_b + m from b's centre (and vice versa) is skipped.
+  const T margin = std::max(alert, -std::max(sep_a, sep_b));
+  const auto near_edges = [](const shapes::convex_polyhedron<T>& shape, const std::vector<vec3<T>>& verts,
+                             const vec3<T>& centre, T reach_sq, std::vector<int>& out) {
+    out.clear();
+    for (int i = 0; i < int(shape.edges().size()); ++i) {
+      const vec3<T>& p = verts[shape.edges()[i].first];
+      const vec3<T> d = verts[shape.edges()[i].second] - p;
+      const T t = std::clamp((centre - p).dot(d) / d.squaredNorm(), T(0), T(1));
+      if ((p + t * d - centre).squaredNorm() <= reach_sq) out.push_back(i);
+    }
+  };
+  const T reach_b = b.bounding_radius() + margin, reach_a = a.bounding_radius() + margin;
+  near_edges(a, w.vertices_a, pose_b.position, reach_b * reach_b, w.near_a);
+  near_edges(b, w.vertices_b, pose_a.position, reach_a * reach_a, w.near_b);
   T sep_e = -std::numeric_limits<T>::infinity();
   int edge_a = -1, edge_b = -1;
   vec3<T> axis_e = vec3<T>::Zero();
-  for (int i = 0; i < int(a.edges().size()); ++i) {
+  auto& arcs = w.arcs_b;  // per near edge of b: w1, w2, f = w2 × w1 (hoisted out of the pair loop)
+  arcs.resize(w.near_b.size());
+  for (std::size_t j = 0; j < arcs.size(); ++j) {
+    const auto& eb = b.edges()[w.near_b[j]];
+    arcs[j][0] = -w.normals_b[eb.face_left];
+    arcs[j][1] = -w.normals_b[eb.face_right];
+    arcs[j][2] = arcs[j][1].cross(arcs[j][0]);
+  }
+  for (const int i : w.near_a) {
     const auto& ea = a.edges()[i];
     const vec3<T>& u1 = w.normals_a[ea.face_left];
     const vec3<T>& u2 = w.normals_a[ea.face_right];
     const vec3<T> e = u2.cross(u1);
     const vec3<T>& xa = w.vertices_a[ea.first];
     const vec3<T> da = w.vertices_a[ea.second] - xa;
-    for (int j = 0; j < int(b.edges().size()); ++j) {
-      const auto& eb = b.edges()[j];
-      const vec3<T> w1 = -w.normals_b[eb.face_left], w2 = -w.normals_b[eb.face_right];
-      const T cba = w1.dot(e), dba = w2.dot(e);
+    for (int j = 0; j < int(arcs.size()); ++j) {
+      const T cba = arcs[j][0].dot(e), dba = arcs[j][1].dot(e);
       if (!(cba * dba < T(0))) continue;
-      const vec3<T> f = w2.cross(w1);
-      const T adc = u1.dot(f), bdc = u2.dot(f);
+      const T adc = u1.dot(arcs[j][2]), bdc = u2.dot(arcs[j][2]);
       if (!(adc * bdc < T(0) && cba * bdc > T(0))) continue;
+      const auto& eb = b.edges()[w.near_b[j]];
       const vec3<T>& xb = w.vertices_b[eb.first];
       const vec3<T> db = w.vertices_b[eb.second] - xb;
       vec3<T> axis = da.cross(db);
@@ -359,14 +385,14 @@ template <std::floating_point T>
       axis /= len;
       if (axis.dot(xa - pose_a.position) < T(0)) axis = -axis;
       const T sep = axis.dot(xb - xa);
-      if (sep > sep_e) sep_e = sep, edge_a = i, edge_b = j, axis_e = axis;
+      if (sep > sep_e) sep_e = sep, edge_a = i, edge_b = w.near_b[j], axis_e = axis;
     }
   }
   if (sep_e > alert) return std::nullopt;
 
   const T face_bias = T(1e-8) * reach, edge_bias = T(1e-4) * reach;
   const T sep_face = std::max(sep_a, sep_b);
-  contact_manifold<T> m;
+  contact_manifold<T> m{};
   if (edge_a >= 0 && (sep_e > sep_face + edge_bias || (sep_e > T(0) && sep_face <= T(0)))) {
     const auto& ea = a.edges()[edge_a];
     const auto& eb = b.edges()[edge_b];
