@@ -250,3 +250,34 @@ TEST_CASE("polyhedron-cylinder inner wall gaps", "[contact][polyhedron]") {
   }
   CHECK(hits > 100);
 }
+
+// Persistence: a resting cube perturbed by a 1e-9 rad tilt and a 1e-12 m shift keeps the same
+// 4 corners (on a plane and on a box), so the manifold does not flicker while it settles; the
+// float instantiation gives the same 4 points.
+TEST_CASE("resting face manifold is stable under tiny perturbations", "[contact][polyhedron]") {
+  const poly c = shapes::cube(1.0), slab = shapes::box(3.0, 3.0, 1.0);
+  const pose base{{0, 0, -0.5}, quat<double>::Identity()};
+  split_mix64 rng(8);
+  for (int k = 0; k < 200; ++k) {
+    const quat<double> tilt(Eigen::AngleAxis<double>(1e-9 * rng.uniform(), random_unit(rng)));
+    const pose p{{1e-12 * rng.uniform(), 0, 0.5 + 1e-12 * (2 * rng.uniform() - 1)}, tilt};
+    const auto on_plane = contact::collide_polyhedron_plane(c, p, boundaries::plane<double>{}, 1e-6);
+    const auto on_box = contact::collide_polyhedra(c, p, slab, base, 1e-6);
+    REQUIRE(on_plane);
+    REQUIRE(on_box);
+    CHECK(on_plane->point_count == 4);
+    CHECK(on_box->point_count == 4);
+    for (int i = 0; i < 4; ++i) {
+      CHECK(std::abs(on_plane->points[i].gap) < 1e-8);
+      CHECK(std::abs(on_box->points[i].gap) < 1e-8);
+      CHECK(std::abs(std::abs(on_box->points[i].position.x()) - 0.5) < 1e-8);
+      CHECK(std::abs(std::abs(on_box->points[i].position.y()) - 0.5) < 1e-8);
+    }
+  }
+  const auto cf = shapes::cube(1.0f);
+  const auto mf = contact::collide_polyhedron_plane(cf, contact::rigid_pose<float>{{0, 0, 0.5f}, quat<float>::Identity()},
+                                                    boundaries::plane<float>{}, 1e-3f);
+  REQUIRE(mf);
+  CHECK(mf->point_count == 4);
+  CHECK(mf->points[0].gap == 0.0f);
+}
