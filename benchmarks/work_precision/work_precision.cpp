@@ -11,7 +11,9 @@
 //   bounce   — a sphere dropped on a plane with restitution 0.5 (Newton for Moreau–Jean,
 //              Tsuji-damped Hertz for Verlet): error of the apex height after the first
 //              bounce against e² h0.
-//   usage: work_precision [case]   (rolling | pile | bounce; default all)
+//   awj      — the AWJ model on a short column: F and rG against a tiny-Δt, tight-tolerance
+//              reference (the dt column holds v0 Δt / r_min there).
+//   usage: work_precision [case]   (rolling | pile | bounce | awj; default all)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include <moreau/jet.hpp>
 #include <moreau/moreau.hpp>
 
 namespace {
@@ -153,6 +156,35 @@ void bounce() {
         seconds_since(t0));
   }
 }
+// ---- awj ----------------------------------------------------------------------------
+// The AWJ model (a 2.5 mm column at h = 2 mm, so a sweep stays within minutes): F and rG
+// against a reference run at v0 Δt = 0.005 r_min and tolerance 1e-5. error = max of the two
+// relative errors.
+void awj() {
+  moreau::jet::jet_parameters p;
+  p.column_height = 2.5e-3;
+  p.standoff = 2e-3;
+  p.sweeps_per_check = 10;
+  const auto solve = [&](double fraction, double tol, double& wall) {
+    moreau::jet::jet_parameters q = p;
+    q.displacement_fraction = fraction;
+    q.tolerance = tol;
+    const auto t0 = clock_type::now();
+    const auto run = moreau::jet::run_jet(q);
+    const auto r = moreau::jet::analyze(run);
+    wall = seconds_since(t0);
+    return std::pair{r.profile.mean_force, r.fit.gaussian_radius};
+  };
+  double wall = 0;
+  const auto [f_ref, rg_ref] = solve(0.005, 1e-5, wall);
+  std::printf("# awj reference: F = %.4f N, rG = %.5f mm (%.1f s)\n", f_ref, rg_ref * 1e3, wall);
+  for (const double tol : {1e-3, 1.666e-4})
+    for (const double fraction : {0.08, 0.04, 0.02, 0.01}) {
+      const auto [f, rg] = solve(fraction, tol, wall);
+      const double error = std::max(std::abs(f / f_ref - 1), std::abs(rg / rg_ref - 1));
+      row("awj", "moreau_jean", "nlgs", fraction, 0.5, tol, error, wall);
+    }
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,5 +194,6 @@ int main(int argc, char** argv) {
   if (which == "all" || which == "rolling") rolling();
   if (which == "all" || which == "bounce") bounce();
   if (which == "all" || which == "pile") pile();
+  if (which == "all" || which == "awj") awj();
   return 0;
 }

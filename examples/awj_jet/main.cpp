@@ -4,70 +4,183 @@
 // launched at v0 = 0.98 sqrt(2p/ρ_w), slowed by air past the exit, hitting the target at
 // stand-off h; then the pressure footprint: plateau window, ring pressures, Gaussian fit with F
 // forced (ring 0 out), correlation, eq. 5 and its mass-conservation variant. Every number used
-// is printed, and what the run cost beside how accurate it was.
-//
-//   awj_jet [--h MM] [--cv PERCENT] [--pressure MPA | --v0 M_PER_S] [--seed N] [--seeds N]
-//           [--column MM] [--dt S] [--csv FILE] [--study]
-//   --seeds N  runs an ensemble of N seeds (seed, seed+1, …): mean and spread of F, rG, Pmax
-//   --study    the paper's parameter study: Cv = 0 at h = 0, 3 … 10 mm, then h = 10 mm with
-//              Cv = 1 … 5 % (18 runs; several minutes)
+// is printed, and what the run cost beside how accurate it was. `awj_jet --help` lists the
+// options; `--study paper --seeds 3` runs the paper's parameter study into study.csv.
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <moreau/jet.hpp>
 
 namespace {
 
-[[noreturn]] void usage(const char* message) {
-  std::fprintf(stderr,
-               "awj_jet: %s\nusage: awj_jet [--h MM] [--cv PERCENT] [--pressure MPA | --v0 M_PER_S] [--seed N] "
-               "[--seeds N] [--column MM] [--dt S] [--csv FILE] [--study]\n",
-               message);
+using moreau::jet::jet_parameters;
+
+// ---- command line -------------------------------------------------------------------
+
+struct option {
+  const char* flag;
+  const char* unit;
+  const char* help;
+  double scale;  // command-line unit → SI
+  double min, max;
+  std::function<double&(jet_parameters&)> field;
+};
+
+std::vector<option> numeric_options() {
+  return {
+      {"--h", "mm", "stand-off h, exit plane to target", 1e-3, 0, 100, [](jet_parameters& p) -> double& { return p.standoff; }},
+      {"--cv", "%", "abrasive volume ratio Cv", 1e-2, 0, 50, [](jet_parameters& p) -> double& { return p.abrasive_volume_ratio; }},
+      {"--pressure", "MPa", "water static pressure p (v0 = C_vel sqrt(2p/rho_w))", 1e6, 1, 1000, [](jet_parameters& p) -> double& { return p.pressure; }},
+      {"--v0", "m/s", "exit velocity, overrides --pressure (0 = from p)", 1, 0, 2000, [](jet_parameters& p) -> double& { return p.exit_velocity; }},
+      {"--cvel", "-", "velocity coefficient C_vel", 1, 0.5, 1, [](jet_parameters& p) -> double& { return p.velocity_coefficient; }},
+      {"--canon-diameter", "mm", "canon (focusing tube) inner diameter D", 1e-3, 0.1, 10, [](jet_parameters& p) -> double& { return p.canon_diameter; }},
+      {"--d-min", "mm", "smallest bead diameter (uniform by number)", 1e-3, 0.01, 5, [](jet_parameters& p) -> double& { return p.bead_diameter_min; }},
+      {"--d-max", "mm", "largest bead diameter (< D/3 advised)", 1e-3, 0.01, 5, [](jet_parameters& p) -> double& { return p.bead_diameter_max; }},
+      {"--column", "mm", "intended settled column height (sets the bead count)", 1e-3, 0.2, 100, [](jet_parameters& p) -> double& { return p.column_height; }},
+      {"--rho-abrasive", "kg/m3", "garnet density", 1, 100, 30000, [](jet_parameters& p) -> double& { return p.abrasive_density; }},
+      {"--rho-water", "kg/m3", "water density", 1, 100, 30000, [](jet_parameters& p) -> double& { return p.water_density; }},
+      {"--rho-air", "kg/m3", "air density (0 = no drag)", 1, 0, 100, [](jet_parameters& p) -> double& { return p.air_density; }},
+      {"--cd", "-", "drag coefficient C_d", 1, 0, 5, [](jet_parameters& p) -> double& { return p.drag_coefficient; }},
+      {"--mu-abrasive", "-", "friction abrasive-abrasive and abrasive-wall", 1, 0, 10, [](jet_parameters& p) -> double& { return p.abrasive_friction; }},
+      {"--mu-water", "-", "friction of any pair with a water bead", 1, 0, 10, [](jet_parameters& p) -> double& { return p.water_friction; }},
+      {"--theta", "-", "Moreau-Jean theta", 1, 0.5, 1, [](jet_parameters& p) -> double& { return p.theta; }},
+      {"--dt", "s", "time step (0 = v0 dt = displacement fraction x r_min)", 1, 0, 1e-3, [](jet_parameters& p) -> double& { return p.time_step; }},
+      {"--dt-fraction", "-", "v0 dt / r_min when --dt is 0", 1, 1e-4, 0.5, [](jet_parameters& p) -> double& { return p.displacement_fraction; }},
+      {"--tol", "-", "NLGS QM/16 tolerance", 1, 1e-12, 1, [](jet_parameters& p) -> double& { return p.tolerance; }},
+      {"--ring-width", "mm", "ring width", 1e-3, 0.001, 10, [](jet_parameters& p) -> double& { return p.rings.ring_width; }},
+      {"--ring-max", "mm", "rings out to this radius", 1e-3, 0.01, 100, [](jet_parameters& p) -> double& { return p.rings.max_radius; }},
+      {"--sink-radius", "mm", "beads beyond this distance from the axis are removed", 1e-3, 0.1, 1000, [](jet_parameters& p) -> double& { return p.sink_radius; }},
+      {"--end-time", "s", "flight time simulated (0 = (h + 2.5 H_s)/v0)", 1, 0, 1, [](jet_parameters& p) -> double& { return p.end_time; }},
+  };
+}
+
+[[noreturn]] void fail(const std::string& message) {
+  std::fprintf(stderr, "awj_jet: %s (see awj_jet --help)\n", message.c_str());
   std::exit(2);
 }
 
-double number(const char* flag, const char* text) {
+double parse_number(const std::string& flag, const char* text, double min, double max) {
   char* end = nullptr;
   const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v)) {
-    const std::string m = std::string("the value of ") + flag + " is not a number: '" + text + "'";
-    usage(m.c_str());
-  }
+  if (end == text || *end != '\0' || !std::isfinite(v))
+    fail(flag + ": '" + text + "' is not a number");
+  if (v < min || v > max)
+    fail(flag + ": " + text + " is outside the accepted range [" + moreau::detail::to_text(min) + ", " +
+         moreau::detail::to_text(max) + "]");
   return v;
 }
 
-void print_parameters(const moreau::jet::jet_parameters& p) {
-  std::printf("parameters (MODEL.md section 7 unless set):\n");
-  std::printf("  canon diameter %.3f mm; beads uniform by number in [%.3f, %.3f] mm; column %.1f mm\n",
-              p.canon_diameter * 1e3, p.bead_diameter_min * 1e3, p.bead_diameter_max * 1e3, p.column_height * 1e3);
-  std::printf("  Cv %.2f %%; garnet %.0f kg/m3; water %.0f kg/m3\n", 100 * p.abrasive_volume_ratio, p.abrasive_density,
-              p.water_density);
-  std::printf("  launch: p = %.1f MPa, C_vel = %.2f -> v0 = %.2f m/s\n", p.pressure * 1e-6, p.velocity_coefficient,
-              p.launch_velocity());
-  std::printf("  air: rho %.3f kg/m3, C_d %.2f; stand-off h = %.2f mm; friction %.2f (abrasive) / %.2f (water)\n",
-              p.air_density, p.drag_coefficient, p.standoff * 1e3, p.abrasive_friction, p.water_friction);
-  std::printf("  NSCD: Moreau-Jean theta %.2f, NLGS QM/16 tol %.3g, %d sweeps/check, %d checks max, IQS e = 0\n",
-              p.theta, p.tolerance, p.sweeps_per_check, p.max_checks);
-  std::printf("  rings %.2f mm out to %.1f mm, ring 0 excluded from the fit; seed %llu\n", p.rings.ring_width * 1e3,
-              p.rings.max_radius * 1e3, static_cast<unsigned long long>(p.seed));
+void print_help() {
+  const jet_parameters defaults;
+  std::printf("awj_jet: the abrasive water-jet model (Laniel et al. 2017) on the reference scene of MODEL.md s. 7\n\n"
+              "usage: awj_jet [options]\n\n");
+  for (const auto& o : numeric_options()) {
+    jet_parameters d = defaults;
+    std::printf("  %-18s %-6s %s (default %g)\n", o.flag, o.unit, o.help, o.field(d) / o.scale);
+  }
+  std::printf("  %-18s %-6s %s\n", "--seed", "-", "seed of every random choice (default 1)");
+  std::printf("  %-18s %-6s %s\n", "--seeds", "-", "samples per point: an ensemble, mean and spread (default 1)");
+  std::printf("  %-18s %-6s %s\n", "--study", "paper", "the paper's parameter study: Cv = 0 at h = 0, 3 .. 10 mm; h = 10 mm at Cv = 1 .. 5 %");
+  std::printf("  %-18s %-6s %s\n", "--jobs", "-", "study points run in parallel (default: the core count)");
+  std::printf("  %-18s %-6s %s\n", "--out", "dir", "folder for study.csv, rings_*.csv, force.csv (default .)");
+  std::printf("  %-18s %-6s %s\n", "--csv", "file", "write F(t) of a single run as t_s,F_N");
+  std::printf("  %-18s %-6s %s\n", "--help", "", "this list");
 }
 
-void print_line(const moreau::jet::jet_run& run, const moreau::jet::jet_result& r) {
-  std::printf("awj: h_mm=%.2f cv_pct=%.2f v0=%.2f beads=%zu dt=%.3g F_N=%.3f rG_mm=%.4f Pmax_MPa=%.2f "
-              "corr_pct=%.2f R2=%.4f F_eq5_N=%.3f F_mass_cons_N=%.3f momentum_balance=%.3f window_us=[%.3f,%.3f] "
-              "wall_s=%.2f\n",
-              run.parameters.standoff * 1e3, 100 * run.sample.phases.achieved_volume_ratio, run.exit_velocity,
-              run.sample.beads, run.time_step, r.profile.mean_force, r.fit.gaussian_radius * 1e3,
-              r.fit.peak_pressure * 1e-6, r.fit.correlation_percent, r.fit.r_squared, r.force_eq5,
-              r.force_mass_conservation, r.momentum_balance, r.profile.window_begin * 1e6, r.profile.window_end * 1e6,
-              run.deposit_seconds + run.settle_seconds + run.flight_seconds);
+// ---- one study point ------------------------------------------------------------------
+
+struct point_result {
+  double h_mm = 0, cv_percent = 0;
+  moreau::jet::ensemble_result ensemble;
+  std::vector<moreau::jet::jet_run> runs;  // sensor data kept for the ring profiles
+  double wall_s = 0;
+};
+
+template <class Progress>
+point_result run_point(jet_parameters p, int seeds, Progress&& progress) {
+  point_result out;
+  out.h_mm = p.standoff * 1e3;
+  out.cv_percent = p.abrasive_volume_ratio * 100;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t first_seed = p.seed;
+  for (int k = 0; k < seeds; ++k) {
+    p.seed = first_seed + std::uint64_t(k);
+    out.runs.push_back(moreau::jet::run_jet(p, [&](double f) { progress((k + f) / seeds); }));
+    out.ensemble.runs.push_back(moreau::jet::analyze(out.runs.back()));
+  }
+  const auto stats = [&](auto field) {
+    moreau::jet::spread s;
+    const auto& runs = out.ensemble.runs;
+    for (const auto& r : runs) s.mean += field(r) / double(runs.size());
+    if (runs.size() > 1) {
+      double ss = 0;
+      for (const auto& r : runs) ss += (field(r) - s.mean) * (field(r) - s.mean);
+      s.standard_deviation = std::sqrt(ss / double(runs.size() - 1));
+    }
+    return s;
+  };
+  out.ensemble.force = stats([](const auto& r) { return r.profile.mean_force; });
+  out.ensemble.gaussian_radius = stats([](const auto& r) { return r.fit.gaussian_radius; });
+  out.ensemble.peak_pressure = stats([](const auto& r) { return r.fit.peak_pressure; });
+  out.ensemble.correlation_percent = stats([](const auto& r) { return r.fit.correlation_percent; });
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+void print_result_line(const point_result& r) {
+  const auto& e = r.ensemble;
+  const auto& first = e.runs.front();
+  std::printf("h_mm=%.2f cv_percent=%.2f force_n=%.3f rg_mm=%.4f pmax_mpa=%.2f correlation_percent=%.2f "
+              "force_eq5_n=%.3f force_mass_conservation_n=%.3f momentum_balance=%.3f seeds=%zu wall_s=%.1f\n",
+              r.h_mm, r.cv_percent, e.force.mean, e.gaussian_radius.mean * 1e3, e.peak_pressure.mean * 1e-6,
+              e.correlation_percent.mean, first.force_eq5, first.force_mass_conservation, first.momentum_balance,
+              e.runs.size(), r.wall_s);
   std::fflush(stdout);
+}
+
+void write_study_row(std::ostream& os, const point_result& r) {
+  const auto& e = r.ensemble;
+  double window_start = 0, window_end = 0;
+  for (const auto& run : e.runs) {
+    window_start += run.profile.window_begin / double(e.runs.size());
+    window_end += run.profile.window_end / double(e.runs.size());
+  }
+  char line[512];
+  std::snprintf(line, sizeof line, "%.3f,%.3f,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.4f,%.6g,%.6g,%zu,%.2f\n",
+                r.h_mm, r.cv_percent, e.runs.size(), e.force.mean, e.force.standard_deviation,
+                e.gaussian_radius.mean * 1e3, e.gaussian_radius.standard_deviation * 1e3, e.peak_pressure.mean * 1e-6,
+                e.peak_pressure.standard_deviation * 1e-6, e.correlation_percent.mean, window_start * 1e6,
+                window_end * 1e6, e.runs.front().force_eq5, e.runs.front().force_mass_conservation,
+                r.runs.front().sample.beads, r.wall_s);
+  os << line;
+}
+
+// Ring profile of a point: P̄_i averaged over its seeds, with the fit of that mean profile.
+void write_rings(const std::filesystem::path& file, const point_result& r) {
+  auto profile = r.ensemble.runs.front().profile;
+  for (std::size_t k = 1; k < r.ensemble.runs.size(); ++k)
+    for (std::size_t i = 0; i < profile.mean_pressure.size(); ++i)
+      profile.mean_pressure[i] += r.ensemble.runs[k].profile.mean_pressure[i];
+  for (double& p : profile.mean_pressure) p /= double(r.ensemble.runs.size());
+  profile.mean_force = r.ensemble.force.mean;
+  const auto fit = moreau::post::fit_gaussian(profile);
+  std::ofstream out(file);
+  out << "r_mid_mm,pressure_mpa,fit_mpa,used\n";
+  for (std::size_t i = 0; i < profile.mean_pressure.size(); ++i)
+    out << 0.5e3 * (profile.inner_radius[i] + profile.outer_radius[i]) << ',' << profile.mean_pressure[i] * 1e-6 << ','
+        << fit.model_pressure[i] * 1e-6 << ',' << (i >= 1 ? 1 : 0) << '\n';
 }
 
 void print_details(const moreau::jet::jet_run& run, const moreau::jet::jet_result& r) {
@@ -77,17 +190,15 @@ void print_details(const moreau::jet::jet_run& run, const moreau::jet::jet_resul
               s.beads, s.dropped, s.deposit_packing_fraction, s.settled ? "yes" : "no (step cap)", s.settle_steps,
               s.height * 1e3, s.volume * 1e9, s.packing_fraction);
   std::printf("phases: %zu abrasive beads, Cv achieved %.3f %%, water-bead density %.1f kg/m3 (eq. M), mixture %.1f "
-              "kg/m3; KS distance %.3f (critical %.3f): granulometry %s\n",
+              "kg/m3; KS distance %.3f (5 %% critical %.3f): granulometry %s\n",
               s.phases.abrasive_count, 100 * s.phases.achieved_volume_ratio, s.phases.water_bead_density,
               s.phases.mixture_density, s.phases.ks_distance, s.phases.ks_critical,
               s.phases.granulometry_matches() ? "matches" : "DIFFERS");
-  std::printf("flight: v0 %.2f m/s, dt %.3g s (v0 dt = %.3g r_min), mean drag length %.3f m, %zu beads removed by "
-              "the sinks\n",
-              run.exit_velocity, run.time_step, run.parameters.displacement_fraction, s.mean_drag_length,
-              run.beads_removed);
-  std::printf("footprint: window [%.3f, %.3f] us (plateau level %.2f N), F = %.3f N (%.3f N inside 2 mm)\n",
+  std::printf("flight: v0 %.2f m/s, dt %.3g s, mean drag length %.3f m, %zu beads removed by the sinks\n",
+              run.exit_velocity, run.time_step, s.mean_drag_length, run.beads_removed);
+  std::printf("footprint: window [%.3f, %.3f] us (plateau level %.2f N), F = %.3f N (%.3f N inside %.1f mm)\n",
               r.profile.window_begin * 1e6, r.profile.window_end * 1e6, r.window.level, r.profile.mean_force,
-              r.profile.mean_force_in_rings);
+              r.profile.mean_force_in_rings, run.parameters.rings.max_radius * 1e3);
   std::printf("  ring   r_in mm   P_mean MPa   Gauss MPa\n");
   for (std::size_t i = 0; i < r.profile.mean_pressure.size(); ++i)
     std::printf("  %4zu   %7.2f   %10.3f   %9.3f%s\n", i, r.profile.inner_radius[i] * 1e3,
@@ -108,77 +219,124 @@ void print_details(const moreau::jet::jet_run& run, const moreau::jet::jet_resul
 }  // namespace
 
 int main(int argc, char** argv) {
-  moreau::jet::jet_parameters p;
+  jet_parameters p;
   int seeds = 1;
   bool study = false;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::filesystem::path out_dir = ".";
   std::string csv;
+  const auto options = numeric_options();
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     const auto value = [&]() -> const char* {
-      if (i + 1 >= argc) usage((flag + " needs a value").c_str());
+      if (i + 1 >= argc) fail(flag + " needs a value");
       return argv[++i];
     };
-    if (flag == "--h") p.standoff = 1e-3 * number("--h", value());
-    else if (flag == "--cv") p.abrasive_volume_ratio = 1e-2 * number("--cv", value());
-    else if (flag == "--pressure") p.pressure = 1e6 * number("--pressure", value());
-    else if (flag == "--v0") p.exit_velocity = number("--v0", value());
-    else if (flag == "--column") p.column_height = 1e-3 * number("--column", value());
-    else if (flag == "--dt") p.time_step = number("--dt", value());
-    else if (flag == "--seed") p.seed = static_cast<std::uint64_t>(number("--seed", value()));
-    else if (flag == "--seeds") seeds = static_cast<int>(number("--seeds", value()));
+    if (flag == "--help" || flag == "-h") {
+      print_help();
+      return 0;
+    }
+    bool known = false;
+    for (const auto& o : options)
+      if (flag == o.flag) {
+        o.field(p) = o.scale * parse_number(flag, value(), o.min, o.max);
+        known = true;
+      }
+    if (known) continue;
+    if (flag == "--seed") p.seed = static_cast<std::uint64_t>(parse_number(flag, value(), 0, 1e15));
+    else if (flag == "--seeds") seeds = static_cast<int>(parse_number(flag, value(), 1, 1000));
+    else if (flag == "--jobs") jobs = static_cast<unsigned>(parse_number(flag, value(), 1, 256));
+    else if (flag == "--out") out_dir = value();
     else if (flag == "--csv") csv = value();
-    else if (flag == "--study") study = true;
-    else usage(("unknown option '" + flag + "'").c_str());
+    else if (flag == "--study") {
+      const std::string what = value();
+      if (what != "paper") fail("--study: '" + what + "' is not a known study (accepted: paper)");
+      study = true;
+    } else fail("unknown option '" + flag + "'");
   }
   try {
     p.validate();
-    moreau::require(seeds >= 1 && seeds <= 1000, "awj_jet", "--seeds must lie in [1, 1000]", seeds);
-    print_parameters(p);
+    const jet_parameters& q = p;
+    std::printf("parameters (MODEL.md s. 7 unless set): D = %.3f mm, beads U[%.3f, %.3f] mm, column %.1f mm, Cv %.2f %%, "
+                "p = %.1f MPa -> v0 = %.2f m/s, h = %.2f mm, rho_air %.3f, C_d %.2f, mu %.2f/%.2f, theta %.2f, QM/16 %.3g, "
+                "seed %llu\n",
+                q.canon_diameter * 1e3, q.bead_diameter_min * 1e3, q.bead_diameter_max * 1e3, q.column_height * 1e3,
+                100 * q.abrasive_volume_ratio, q.pressure * 1e-6, q.launch_velocity(), q.standoff * 1e3, q.air_density,
+                q.drag_coefficient, q.abrasive_friction, q.water_friction, q.theta, q.tolerance,
+                static_cast<unsigned long long>(q.seed));
+    std::filesystem::create_directories(out_dir);
+    const bool terminal = isatty(fileno(stderr)) != 0;
+
     if (study) {
-      std::printf("parameter study (Laniel et al. 2017): pure water over h, then Cv at h = 10 mm\n");
-      std::vector<std::pair<double, double>> points;
-      for (const double h : {0.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0}) points.push_back({h, 0.0});
-      for (const double cv : {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0}) points.push_back({10.0, cv});
-      for (const auto& [h, cv] : points) {
-        moreau::jet::jet_parameters q = p;
-        q.standoff = 1e-3 * h;
-        q.abrasive_volume_ratio = 1e-2 * cv;
-        const auto run = moreau::jet::run_jet(q);
-        print_line(run, moreau::jet::analyze(run));
+      std::vector<jet_parameters> points;
+      for (const double h : {0.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0}) {
+        points.push_back(p);
+        points.back().standoff = 1e-3 * h;
+        points.back().abrasive_volume_ratio = 0;
       }
+      for (const double cv : {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0}) {
+        points.push_back(p);
+        points.back().standoff = 10e-3;
+        points.back().abrasive_volume_ratio = 1e-2 * cv;
+      }
+      std::vector<point_result> results(points.size());
+      std::atomic<std::size_t> next{0}, done{0};
+      std::mutex print;
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto worker = [&] {
+        for (std::size_t k = next++; k < points.size(); k = next++) {
+          results[k] = run_point(points[k], seeds, [](double) {});
+          const std::lock_guard lock(print);
+          print_result_line(results[k]);
+          if (terminal) std::fprintf(stderr, "[study %zu/%zu]\n", ++done, points.size());
+        }
+      };
+      std::vector<std::thread> pool;
+      for (unsigned j = 0; j < std::min<std::size_t>(jobs, points.size()); ++j) pool.emplace_back(worker);
+      for (auto& t : pool) t.join();
+      std::ofstream out(out_dir / "study.csv");
+      out << "h_mm,cv_percent,seeds,force_n,force_std_n,rg_mm,rg_std_mm,pmax_mpa,pmax_std_mpa,correlation_percent,"
+             "window_start_us,window_end_us,force_eq5_n,force_mass_conservation_n,beads,wall_s\n";
+      for (const auto& r : results) {
+        write_study_row(out, r);
+        char name[64];
+        std::snprintf(name, sizeof name, "rings_h%g_cv%g.csv", r.h_mm, r.cv_percent);
+        write_rings(out_dir / name, r);
+      }
+      std::printf("study: %zu points x %d seeds on %u jobs in %.1f s; wrote %s\n", points.size(), seeds, jobs,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                  (out_dir / "study.csv").string().c_str());
       return 0;
     }
-    if (seeds > 1) {
-      std::vector<std::uint64_t> list;
-      for (int k = 0; k < seeds; ++k) list.push_back(p.seed + std::uint64_t(k));
-      const auto e = moreau::jet::run_ensemble(p, list);
-      for (std::size_t k = 0; k < e.runs.size(); ++k)
-        std::printf("seed %llu: F = %.3f N, rG = %.4f mm, Pmax = %.2f MPa, corr %.2f %%\n",
-                    static_cast<unsigned long long>(list[k]), e.runs[k].profile.mean_force,
-                    e.runs[k].fit.gaussian_radius * 1e3, e.runs[k].fit.peak_pressure * 1e-6,
-                    e.runs[k].fit.correlation_percent);
-      std::printf("ensemble of %d: F = %.3f +- %.3f N, rG = %.4f +- %.4f mm, Pmax = %.2f +- %.2f MPa, corr %.2f +- "
-                  "%.2f %%\n",
-                  seeds, e.force.mean, e.force.standard_deviation, e.gaussian_radius.mean * 1e3,
-                  e.gaussian_radius.standard_deviation * 1e3, e.peak_pressure.mean * 1e-6,
-                  e.peak_pressure.standard_deviation * 1e-6, e.correlation_percent.mean,
-                  e.correlation_percent.standard_deviation);
-      return 0;
+
+    const auto progress = [&](double f) {
+      if (terminal) std::fprintf(stderr, "\r[flight %3.0f %%]%s", 100 * f, f >= 1 ? "\n" : "");
+    };
+    const point_result r = run_point(p, seeds, progress);
+    if (seeds == 1) {
+      print_details(r.runs.front(), r.ensemble.runs.front());
+    } else {
+      for (std::size_t k = 0; k < r.ensemble.runs.size(); ++k)
+        std::printf("seed %llu: F = %.3f N, rG = %.4f mm, Pmax = %.2f MPa, correlation %.2f %%\n",
+                    static_cast<unsigned long long>(p.seed + k), r.ensemble.runs[k].profile.mean_force,
+                    r.ensemble.runs[k].fit.gaussian_radius * 1e3, r.ensemble.runs[k].fit.peak_pressure * 1e-6,
+                    r.ensemble.runs[k].fit.correlation_percent);
+      std::printf("ensemble of %d: F = %.3f +- %.3f N, rG = %.4f +- %.4f mm, Pmax = %.2f +- %.2f MPa\n", seeds,
+                  r.ensemble.force.mean, r.ensemble.force.standard_deviation, r.ensemble.gaussian_radius.mean * 1e3,
+                  r.ensemble.gaussian_radius.standard_deviation * 1e3, r.ensemble.peak_pressure.mean * 1e-6,
+                  r.ensemble.peak_pressure.standard_deviation * 1e-6);
     }
-    const auto run = moreau::jet::run_jet(p);
-    const auto result = moreau::jet::analyze(run);
-    print_details(run, result);
-    print_line(run, result);
+    print_result_line(r);
     if (!csv.empty()) {
-      std::ofstream out(csv);
+      std::ofstream out(out_dir / csv);
       moreau::require(bool(out), "awj_jet", "cannot write the CSV file", csv);
       out << "t_s,F_N\n";
-      for (std::size_t k = 0; k < run.sensor->step_count(); ++k)
-        out << run.sensor->times()[k] << ',' << run.sensor->forces()[k] << '\n';
+      const auto& sensor = *r.runs.front().sensor;
+      for (std::size_t k = 0; k < sensor.step_count(); ++k) out << sensor.times()[k] << ',' << sensor.forces()[k] << '\n';
     }
     return 0;
   } catch (const moreau::error& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    std::fprintf(stderr, "awj_jet: %s\n", e.what());
     return 2;
   }
 }

@@ -188,8 +188,15 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace detail
 
+/// No progress reporting.
+struct no_progress {
+  void operator()(double) const noexcept {}
+};
+
 /// Steps 1–7: prepares the sample and runs the jet onto the target. O(N) per step.
-[[nodiscard]] inline jet_run run_jet(const jet_parameters& p) {
+/// `progress(fraction)` is called about every 2 % of the flight (e.g. to draw a progress line).
+template <class Progress = no_progress>
+[[nodiscard]] jet_run run_jet(const jet_parameters& p, Progress&& progress = {}) {
   p.validate();
   jet_run run;
   run.parameters = p;
@@ -316,7 +323,9 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   detail::jet_sinks sinks(p, v0, r_max);
   run.flight.energy_start = w.kinetic_energy() + w.potential_energy();
   const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
+  const std::uint64_t progress_every = std::max<std::uint64_t>(1, steps / 50);
   for (std::uint64_t k = 0; k < steps && w.body_count() > 0; ++k) {
+    if (k % progress_every == 0) progress(double(k) / double(steps));
     step_report r = w.step(run.time_step);
     const auto t_obs = std::chrono::steady_clock::now();
     (*run.sensor)(w, r);
@@ -324,6 +333,7 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
     r.observer_seconds = detail::seconds_since(t_obs);
     run.flight.add(r);
   }
+  progress(1.0);
   run.flight_seconds = detail::seconds_since(t_flight);
   run.flight.energy_end = w.kinetic_energy() + w.potential_energy();
   return run;
