@@ -17,5 +17,8 @@ foreach(main ${moreau_example_mains})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE moreau::moreau moreau_dev_flags)
+  if(TARGET moreau::hdf5)  # FCLIB I/O, when configured with -D MOREAU_ENABLE_HDF5=ON
+    target_link_libraries(${name} PRIVATE moreau::hdf5)
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()

@@ -5,7 +5,7 @@
 //   case=<file> solver=block_nlgs tol=… error=… iterations=… wall_s=… converged=… check_s=…
 // The error is checked after every sweep (sweeps_per_check = 1), so `iterations` is the exact
 // sweep count; wall_s includes those checks (check_s: their time in the last run).
-// Usage: fclib_solve [folder|file…]
+// Usage: fclib_work_precision [folder|file…]
 // (default: MOREAU_SHARED_DIR/fclib). wall_s is the best of `repeats` runs.
 #include <cstdio>
 
@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
                                                           moreau::solvers::order::fixed>;
   const std::vector<std::filesystem::path> files = inputs(argc, argv);
   if (files.empty()) {
-    std::printf("fclib_solve: no .hdf5 files given or found\n");
+    std::printf("fclib_work_precision: no .hdf5 files given or found\n");
     return 1;
   }
   constexpr int repeats = 5;
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
 #else  // !MOREAU_HAS_HDF5
 
 int main() {
-  std::printf("fclib_solve: built without HDF5\n");
+  std::printf("fclib_work_precision: built without HDF5\n");
   return 0;
 }
 
