@@ -6,10 +6,11 @@
 // centroid and rotated onto principal axes. Models Shape; not isotropic.
 //
 // Design notes
-// - Robustness: a point within `tolerance` = 0.01 √ε · (cloud diagonal) of the current hull is
-//   dropped (duplicates, points on faces or edges); triangles whose vertices lie within the
-//   tolerance of one plane are merged into one polygonal face, so a cube has 6 square faces and
-//   12 edges, not 12 triangles. Fewer than 4 points, collinear or flat (thickness ≤ tolerance)
+// - Robustness: a point within `tolerance` = 0.01 √ε · (cloud diagonal) + 64 ε · max|coordinate|
+//   of the current hull is dropped (duplicates, points on faces or edges); triangles whose
+//   vertices lie within the tolerance of one plane are merged into one polygonal face, and
+//   vertices in the middle of a straight edge are removed, so the hull of a cubic lattice is a
+//   cube with 8 vertices, 6 square faces and 12 edges. Fewer than 4 points, collinear or flat (thickness ≤ tolerance)
 //   clouds throw moreau::error naming the count or the thickness.
 // - Frame: vertices are stored relative to the centroid on principal axes. `centroid_offset()`
 //   and `principal_rotation()` say where that frame sits in the input frame:
@@ -17,6 +18,8 @@
 //   already diagonal (boxes, regular solids) the rotation is exactly the identity, and a
 //   centroid within rounding of the input origin is taken as the origin exactly, so symmetric
 //   solids keep their exact coordinates (a cube resting on a plane touches it at gap 0).
+// - Cost: the hull scans every face for each point, O(n F): about 1 ms for grains (n ≤ 100),
+//   seconds for 10⁴ points all on the hull; no conflict lists (not needed for grains).
 // - Support map: O(V) scan (V ≤ a few hundred for grains; hill-climbing is not worth it here).
 #pragma once
 
@@ -66,8 +69,16 @@ template <std::floating_point T> class convex_polyhedron {
     constexpr const char* where = "moreau::shapes::convex_polyhedron";
     require(points.size() >= 4, where, "a convex hull needs at least 4 points (point count)", points.size());
     for (const auto& p : points) require(math::all_finite(p), where, "points must be finite", p);
-    auto [verts, faces] = hull(points, where);
+    // Work about the bounding-box centre: p − c0 is exact for a cloud far from the origin
+    // (Sterbenz), so a small grain at a large offset keeps its full relative precision.
+    vec3<T> lo = points[0], hi = points[0];
+    for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const vec3<T> c0 = (lo + hi) / T(2);
+    std::vector<vec3<T>> local(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) local[i] = points[i] - c0;
+    auto [verts, faces] = hull(local, where);
     finish(std::move(verts), std::move(faces), where);
+    centroid_offset_ += c0;
   }
 
   /// From vertices and faces (index loops, counter-clockwise seen from outside), validated:
@@ -155,7 +166,9 @@ template <std::floating_point T> class convex_polyhedron {
     vec3<T> lo = pts[0], hi = pts[0];
     for (const auto& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const T diag = (hi - lo).norm();
-    return T(0.01) * std::sqrt(std::numeric_limits<T>::epsilon()) * diag;
+    const T magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+    return T(0.01) * std::sqrt(std::numeric_limits<T>::epsilon()) * diag +
+           T(64) * std::numeric_limits<T>::epsilon() * magnitude;
   }
 
   static tri make_tri(const std::vector<vec3<T>>& p, int a, int b, int c) {
@@ -262,12 +275,13 @@ template <std::floating_point T> class convex_polyhedron {
       }
       // boundary loop: directed edges of the group whose twin lies in another group
       std::map<int, int> next;
+      std::size_t boundary_count = 0;
       for (const int k : members) {
         const tri& t = tris[alive[k]];
         for (int j = 0; j < 3; ++j) {
           const int a = t.v[j], b = t.v[(j + 1) % 3];
           const auto it = edge_owner.find({b, a});
-          if (it == edge_owner.end() || group[it->second] != g) next[a] = b;
+          if (it == edge_owner.end() || group[it->second] != g) next[a] = b, ++boundary_count;
         }
       }
       std::vector<int> loop;
@@ -277,8 +291,39 @@ template <std::floating_point T> class convex_polyhedron {
         loop.push_back(v);
         v = next[v];
       } while (v != start && loop.size() <= next.size());
-      loops.push_back(std::move(loop));
+      if (v == start && loop.size() == boundary_count) {
+        loops.push_back(std::move(loop));
+        continue;
+      }
+      // The group's boundary is not one simple loop (possible only when the tolerance is a
+      // sizeable part of the cloud): keep its triangles as separate faces.
+      for (std::size_t m = 0; m < members.size(); ++m) {
+        if (m > 0) group[members[m]] = int(loops.size());
+        const tri& t = tris[alive[members[m]]];
+        loops.push_back({t.v[0], t.v[1], t.v[2]});
+      }
     }
+    // A vertex lying within tol of the chord of its neighbours in every face that holds it
+    // sits on a straight edge (points inserted on a cube edge before its corners): drop it.
+    std::vector<int> face_uses(p.size(), 0), straight_uses(p.size(), 0);
+    for (const auto& loop : loops)
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const vec3<T>& a = p[loop[(i + loop.size() - 1) % loop.size()]];
+        const vec3<T>& b = p[loop[(i + 1) % loop.size()]];
+        const vec3<T>& x = p[loop[i]];
+        const vec3<T> chord = b - a;
+        const T t = std::clamp((x - a).dot(chord) / chord.squaredNorm(), T(0), T(1));
+        ++face_uses[loop[i]];
+        if ((a + t * chord - x).norm() <= tol) ++straight_uses[loop[i]];
+      }
+    // Only a vertex of exactly two faces (the two sides of that edge) goes, and only if every
+    // face keeps ≥ 3 vertices, so the surface stays closed and consistently oriented.
+    const auto drop = [&](int v) { return face_uses[v] == 2 && straight_uses[v] == 2; };
+    bool all_keep_three = true;
+    for (const auto& loop : loops)
+      all_keep_three = all_keep_three && std::count_if(loop.begin(), loop.end(), [&](int v) { return !drop(v); }) >= 3;
+    if (all_keep_three)
+      for (auto& loop : loops) loop.erase(std::remove_if(loop.begin(), loop.end(), drop), loop.end());
     // compact the vertex set to those used by a face
     std::vector<int> remap(p.size(), -1);
     std::vector<vec3<T>> verts;
@@ -393,8 +438,15 @@ template <std::floating_point T> class convex_polyhedron {
       for (std::size_t i = 0; i < f.size(); ++i) owner[{f[i], f[(i + 1) % f.size()]}] = fi;
     }
     edges_.clear();
-    for (const auto& [e, fi] : owner)
-      if (e.first < e.second) edges_.push_back({e.first, e.second, fi, owner.at({e.second, e.first})});
+    for (const auto& [e, fi] : owner) {
+      const auto twin = owner.find({e.second, e.first});
+      require(twin != owner.end(), where, "the hull is not closed (numerically degenerate cloud; edge start vertex)",
+              e.first);
+      if (e.first < e.second) edges_.push_back({e.first, e.second, fi, twin->second});
+    }
+    require(long(vertices_.size()) - long(edges_.size()) + long(faces_.size()) == 2, where,
+            "the hull is not a closed convex surface (numerically degenerate cloud; V − E + F)",
+            long(vertices_.size()) - long(edges_.size()) + long(faces_.size()));
   }
 
   std::vector<vec3<T>> vertices_;

@@ -196,6 +196,24 @@ TEST_CASE("degenerate point clouds", "[shapes][polyhedron]") {
   CHECK(c.edge_count() == 12);
   CHECK(rel(c.volume(), 1.0) < 1e-12);
 
+  // a cubic lattice (many coplanar and collinear points): exactly a cube
+  std::vector<vec3<double>> lattice;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k) lattice.emplace_back(i, j, k);
+  const poly lc(lattice);
+  CHECK(lc.vertex_count() == 8);
+  CHECK(lc.edge_count() == 12);
+  CHECK(lc.face_count() == 6);
+  CHECK(rel(lc.volume(), 64.0) < 1e-12);
+  CHECK((lc.centroid_offset() - vec3<double>(2, 2, 2)).norm() == 0.0);
+  // a 1e-9 m grain 1 km from the origin keeps its precision (hull built about its centre)
+  std::vector<vec3<double>> far;
+  for (int k = 0; k < 60; ++k) far.push_back(vec3<double>(1e3, 0, 0) + 1e-9 * vec3<double>(rng.uniform(), rng.uniform(), rng.uniform()));
+  const poly fp(far);
+  CHECK(long(fp.vertex_count()) - long(fp.edge_count()) + long(fp.face_count()) == 2);
+  for (const auto& x : far) CHECK(fp.plane_distance(fp.principal_rotation().transpose() * (x - fp.centroid_offset())) < 1e-12);
+
   const double h = 1e-6;
   const poly sliver({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, h}});
   CHECK(rel(sliver.volume(), h / 6) < 1e-9);
