@@ -100,6 +100,7 @@ template <std::floating_point T> class convex_polyhedron {
   [[nodiscard]] vec3<T> support(const vec3<T>& direction) const noexcept {
     return vertices_[support_index(direction)];
   }
+  /// Index of the support vertex along `direction` (body frame), O(V).
   [[nodiscard]] std::size_t support_index(const vec3<T>& direction) const noexcept {
     std::size_t best = 0;
     T best_h = -std::numeric_limits<T>::infinity();

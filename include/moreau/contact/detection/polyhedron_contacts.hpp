@@ -18,9 +18,10 @@
 //   convex polyhedra is along a face normal or an edge–edge cross product) and builds the face
 //   manifold afresh from the features each step, so identical poses give identical points: a
 //   box resting flat gets the 4 corners of the contact polygon, every step.
-// - The cost is O(F_a V_b + F_b V_a + E_a E_b) per pair; the Gauss-map test makes each edge pair
-//   O(1). Faces are preferred over edges, and face a over face b, within a small bias, so that
-//   the choice does not flicker between near-equal axes.
+// - The cost is O(F_a V_b + F_b V_a + E'_a E'_b) per pair, E' the edges within reach of the
+//   other body (exact pruning, see the edge query); the Gauss-map test makes each edge pair
+//   O(1) (bench_polyhedra). Faces are preferred over edges (bias 1e-4 of r_a + r_b), and face a
+//   over face b (bias 1e-8), so the choice does not flicker between near-equal axes.
 // - For separated pairs within the alert distance the SAT value is a lower bound of the true
 //   distance (vertex–edge directions are not tested); exact whenever the bodies overlap or
 //   touch. Face manifolds always put both surface points on the surfaces; a separated pair
@@ -187,7 +188,8 @@ template <std::floating_point T>
 /// (towards the axis) of the deepest vertex; vertices whose own radial direction is more than
 /// `max_angle` away from it are left out (they belong to another contact region; points along
 /// the axis share the normal exactly, as for an edge lying on the wall). Position: halfway
-/// across the gap along the vertex's own radial direction.
+/// across the gap along the vertex's own radial direction. `max_angle` [rad], default 0.1:
+/// larger keeps more points of a curved contact but with a less accurate shared normal.
 template <std::floating_point T>
 [[nodiscard]] std::optional<contact_manifold<T>> collide_polyhedron_cylinder(
     const shapes::convex_polyhedron<T>& a, const rigid_pose<T>& pose_a, const boundaries::cylinder<T>& wall, T alert,
