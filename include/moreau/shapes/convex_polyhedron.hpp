@@ -20,7 +20,8 @@
 //   solids keep their exact coordinates (a cube resting on a plane touches it at gap 0).
 // - Cost: the hull scans every face for each point, O(n F): about 1 ms for grains (n ≤ 100),
 //   seconds for 10⁴ points all on the hull; no conflict lists (not needed for grains).
-// - Support map: O(V) scan (V ≤ a few hundred for grains; hill-climbing is not worth it here).
+// - Support map: O(V) scan for support(); support_index_from() hill-climbs the vertex graph
+//   (exact on a convex polytope), which the narrow phase warm-starts face after face.
 #pragma once
 
 #include <algorithm>
@@ -110,6 +111,26 @@ template <std::floating_point T> class convex_polyhedron {
     }
     return best;
   }
+
+  /// Support vertex index by hill-climbing the vertex graph from `start`: on a convex
+  /// polytope a vertex no neighbour of which is higher is a global maximum, so the result's
+  /// height equals support_index's; O(degree · steps), a few neighbours when warm-started.
+  [[nodiscard]] std::size_t support_index_from(const vec3<T>& direction, std::size_t start) const noexcept {
+    std::size_t at = start;
+    T h = vertices_[at].dot(direction);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (int k = neighbour_offsets_[at]; k < neighbour_offsets_[at + 1]; ++k) {
+        const T hk = vertices_[neighbours_[k]].dot(direction);
+        if (hk > h) h = hk, at = std::size_t(neighbours_[k]), moved = true;
+      }
+    }
+    return at;
+  }
+  /// Vertex graph in compressed rows: the neighbours of vertex i are
+  /// neighbours()[neighbour_offsets()[i] .. neighbour_offsets()[i + 1]).
+  [[nodiscard]] const std::vector<int>& neighbour_offsets() const noexcept { return neighbour_offsets_; }
+  [[nodiscard]] const std::vector<int>& neighbours() const noexcept { return neighbours_; }
 
   // --- Geometry ------------------------------------------------------------------------------
   /// Vertices relative to the centroid on principal axes [m].
@@ -445,6 +466,12 @@ template <std::floating_point T> class convex_polyhedron {
               e.first);
       if (e.first < e.second) edges_.push_back({e.first, e.second, fi, twin->second});
     }
+    neighbour_offsets_.assign(vertices_.size() + 1, 0);
+    for (const auto& e : edges_) ++neighbour_offsets_[e.first + 1], ++neighbour_offsets_[e.second + 1];
+    for (std::size_t i = 0; i < vertices_.size(); ++i) neighbour_offsets_[i + 1] += neighbour_offsets_[i];
+    neighbours_.assign(2 * edges_.size(), 0);
+    std::vector<int> fill(neighbour_offsets_.begin(), neighbour_offsets_.end() - 1);
+    for (const auto& e : edges_) neighbours_[fill[e.first]++] = e.second, neighbours_[fill[e.second]++] = e.first;
     require(long(vertices_.size()) - long(edges_.size()) + long(faces_.size()) == 2, where,
             "the hull is not a closed convex surface (numerically degenerate cloud; V − E + F)",
             long(vertices_.size()) - long(edges_.size()) + long(faces_.size()));
@@ -453,6 +480,7 @@ template <std::floating_point T> class convex_polyhedron {
   std::vector<vec3<T>> vertices_;
   std::vector<polyhedron_face<T>> faces_;
   std::vector<polyhedron_edge> edges_;
+  std::vector<int> neighbour_offsets_, neighbours_;
   vec3<T> principal_moments_ = vec3<T>::Zero();
   mat3<T> principal_rotation_ = mat3<T>::Identity();
   vec3<T> centroid_offset_ = vec3<T>::Zero();

@@ -266,3 +266,16 @@ TEST_CASE("random grains are reproducible and sized by equivalent diameter", "[s
   CHECK_THROWS_AS(shapes::random_grain<double>({.aspect_short = 0}, 1), moreau::error);
   CHECK_THROWS_AS(shapes::random_grain<double>({.equivalent_diameter = -1}, 1), moreau::error);
 }
+
+// Support map: hill-climbing the vertex graph from any start reaches the same height as the
+// O(V) scan (a local maximum on a convex polytope is global); the vertex graph has 2E entries.
+TEST_CASE("hill-climbing support equals the scan", "[shapes][polyhedron]") {
+  split_mix64 rng(31);
+  const poly g = shapes::random_grain<double>({.vertex_count = 50}, 8);
+  CHECK(g.neighbours().size() == 2 * g.edge_count());
+  for (int k = 0; k < 2000; ++k) {
+    const vec3<double> d = random_unit(rng);
+    const std::size_t start = rng.below(g.vertex_count());
+    CHECK(g.vertices()[g.support_index_from(d, start)].dot(d) == g.support(d).dot(d));
+  }
+}

@@ -316,21 +316,34 @@ template <std::floating_point T>
   place(b, pose_b, rb, w.vertices_b, w.normals_b, w.offsets_b);
 
   // Face query: sep_f = min over the other body's vertices of n_f·x − d_f (> 0: n_f separates).
+  // The minimum is found by hill-climbing the other body's vertex graph (exact on a convex
+  // polytope), warm-started from the previous face's minimiser.
   const auto face_query = [](const std::vector<vec3<T>>& normals, const std::vector<T>& offsets,
-                             const std::vector<vec3<T>>& other, int& face) {
+                             const shapes::convex_polyhedron<T>& other, const std::vector<vec3<T>>& other_verts,
+                             int& face) {
     T best = -std::numeric_limits<T>::infinity();
+    const auto& offs = other.neighbour_offsets();
+    const auto& nbrs = other.neighbours();
+    int at = 0;
     for (int f = 0; f < int(normals.size()); ++f) {
-      T lo = std::numeric_limits<T>::infinity();
-      for (const auto& x : other) lo = std::min(lo, normals[f].dot(x));
+      const vec3<T>& n = normals[f];
+      T lo = n.dot(other_verts[at]);
+      for (bool moved = true; moved;) {
+        moved = false;
+        for (int k = offs[at]; k < offs[at + 1]; ++k) {
+          const T hk = n.dot(other_verts[nbrs[k]]);
+          if (hk < lo) lo = hk, at = nbrs[k], moved = true;
+        }
+      }
       const T sep = lo - offsets[f];
       if (sep > best) best = sep, face = f;
     }
     return best;
   };
   int face_a = 0, face_b = 0;
-  const T sep_a = face_query(w.normals_a, w.offsets_a, w.vertices_b, face_a);
+  const T sep_a = face_query(w.normals_a, w.offsets_a, b, w.vertices_b, face_a);
   if (sep_a > alert) return std::nullopt;
-  const T sep_b = face_query(w.normals_b, w.offsets_b, w.vertices_a, face_b);
+  const T sep_b = face_query(w.normals_b, w.offsets_b, a, w.vertices_a, face_b);
   if (sep_b > alert) return std::nullopt;
 
   // Edge query over pairs whose Gauss-map arcs cross (the pair spans a face of the Minkowski
