@@ -52,8 +52,8 @@ TEST_CASE("the AWJ model on a short column: momentum balance and a Gaussian foot
   INFO("beads " << run.sample.beads << " F " << r.profile.mean_force << " balance " << r.momentum_balance << " rG "
                 << r.fit.gaussian_radius << " corr " << r.fit.correlation_percent);
   CHECK(run.sample.beads > 150);
-  CHECK(run.sample.packing_fraction > 0.45);
-  CHECK(run.sample.packing_fraction < 0.65);
+  CHECK(run.sample.packing_fraction >= 0.50);
+  CHECK(run.sample.packing_fraction <= 0.64);
   CHECK(r.momentum_balance == Approx(1.0).epsilon(0.10));
   CHECK(r.fit.correlation_percent > 90.0);
   CHECK(r.fit.gaussian_radius > 0.5 * p.canon_diameter / 2);
@@ -76,4 +76,32 @@ TEST_CASE("jet parameters are validated", "[jet][bad_input]") {
   p = {};
   p.pressure = 0;
   CHECK_THROWS_WITH(jet::run_jet(p), Catch::Matchers::Contains("pressure must be finite and > 0 (got 0)"));
+}
+
+// Reproducibility: the same seed gives the same run bit for bit (one thread), down to every
+// sample of F(t); another seed gives another sample.
+TEST_CASE("the AWJ run is reproducible from its seed", "[jet][determinism]") {
+  jet::jet_parameters p;
+  p.column_height = 1.0e-3;
+  p.standoff = 1e-3;
+  p.sweeps_per_check = 10;
+  const auto a = jet::run_jet(p), b = jet::run_jet(p);
+  CHECK(a.sensor->forces() == b.sensor->forces());
+  CHECK(a.sample.height == b.sample.height);
+  p.seed = 2;
+  const auto c = jet::run_jet(p);
+  CHECK(c.sensor->forces() != a.sensor->forces());
+}
+
+// The reference scene itself (MODEL.md §7, h = 10 mm, Cv = 0): the plateau force equals the
+// momentum flux ρ S v0 v(h) within 5 % (measured 0.98), and it matches eq. 5 within 5 %.
+// About 15 s in Release; left out of the sanitizer run (CMakePresets.json).
+TEST_CASE("default AWJ scene: momentum balance within 5 percent", "[jet][physics]") {
+  const jet::jet_parameters p;
+  const auto run = jet::run_jet(p);
+  const auto r = jet::analyze(run);
+  INFO("F " << r.profile.mean_force << " N, balance " << r.momentum_balance << ", rG " << r.fit.gaussian_radius);
+  CHECK(r.momentum_balance == Approx(1.0).epsilon(0.05));
+  CHECK(r.profile.mean_force == Approx(r.force_eq5).epsilon(0.05));
+  CHECK(r.fit.correlation_percent > 95.0);
 }
