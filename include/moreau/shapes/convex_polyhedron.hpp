@@ -18,8 +18,8 @@
 //   already diagonal (boxes, regular solids) the rotation is exactly the identity, and a
 //   centroid within rounding of the input origin is taken as the origin exactly, so symmetric
 //   solids keep their exact coordinates (a cube resting on a plane touches it at gap 0).
-// - Cost: the hull scans every face for each point, O(n F): about 1 ms for grains (n ≤ 100),
-//   seconds for 10⁴ points all on the hull; no conflict lists (not needed for grains).
+// - Cost: Quickhull with conflict lists, about O(n log n) for random clouds (maps keyed by
+//   directed edges add a log factor).
 // - Support map: O(V) scan for support(); support_index_from() hill-climbs the vertex graph
 //   (exact on a convex polytope), which the narrow phase warm-starts face after face.
 #pragma once
@@ -199,10 +199,10 @@ template <std::floating_point T> class convex_polyhedron {
     return tri{{a, b, c}, n, n.dot((p[a] + p[b] + p[c]) / T(3)), true};
   }
 
-  // Incremental hull. Seed: the extreme pair along the widest axis, the point farthest from
-  // their line, the point farthest from that plane. Then points are inserted farthest-first:
-  // the faces a point sees (n·p − d > tol) are removed and the horizon (edges of seen faces
-  // whose twin is unseen) is coned to the point. Finally near-coplanar triangles are merged.
+  // Quickhull. Seed: the extreme pair along the widest axis, the point farthest from their
+  // line, the point farthest from that plane. Then the farthest outside point of a face is
+  // inserted: the faces it sees (n·p − d > tol) are removed and the horizon (edges of seen
+  // faces whose twin is unseen) is coned to it. Finally near-coplanar triangles are merged.
   std::pair<std::vector<vec3<T>>, std::vector<std::vector<int>>> hull(const std::vector<vec3<T>>& p,
                                                                       const char* where) {
     tolerance_ = tolerance_for(p);
@@ -243,27 +243,78 @@ template <std::floating_point T> class convex_polyhedron {
     } else {
       tris = {make_tri(p, i0, i2, i1), make_tri(p, i0, i1, i3), make_tri(p, i1, i2, i3), make_tri(p, i2, i0, i3)};
     }
-    const vec3<T> inner = (p[i0] + p[i1] + p[i2] + p[i3]) / T(4);
-    std::vector<int> order;
-    for (int i = 0; i < n; ++i)
-      if (i != i0 && i != i1 && i != i2 && i != i3) order.push_back(i);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return (p[a] - inner).squaredNorm() > (p[b] - inner).squaredNorm();
-    });
-
-    std::map<std::pair<int, int>, int> visible_edges;
-    std::vector<int> seen;
-    for (const int ip : order) {
-      seen.clear();
-      for (int t = 0; t < int(tris.size()); ++t)
-        if (tris[t].alive && tris[t].n.dot(p[ip]) - tris[t].d > tol) seen.push_back(t);
-      if (seen.empty()) continue;
-      visible_edges.clear();
-      for (const int t : seen)
-        for (int k = 0; k < 3; ++k) visible_edges[{tris[t].v[k], tris[t].v[(k + 1) % 3]}] = t;
-      for (const int t : seen) tris[t].alive = false;
-      for (const auto& [e, t] : visible_edges)
-        if (!visible_edges.count({e.second, e.first})) tris.push_back(make_tri(p, e.first, e.second, ip));
+    // Conflict lists (Quickhull): each outside point is filed under one face it sees. The eye
+    // is the farthest point of a face's list; its visible region is grown over the face graph
+    // from that face (connected by construction), and the points of the removed faces are
+    // refiled under the new ones or dropped as inside.
+    std::map<std::pair<int, int>, int> edge_face;  // directed edge → alive triangle holding it
+    std::vector<std::vector<int>> outside(tris.size());
+    const auto add_tri = [&](int a, int b, int c) {
+      tris.push_back(make_tri(p, a, b, c));
+      outside.emplace_back();
+      const int t = int(tris.size()) - 1;
+      edge_face[{a, b}] = t, edge_face[{b, c}] = t, edge_face[{c, a}] = t;
+    };
+    for (int t = 0; t < 4; ++t)
+      for (int k = 0; k < 3; ++k) edge_face[{tris[t].v[k], tris[t].v[(k + 1) % 3]}] = t;
+    for (int i = 0; i < n; ++i) {
+      if (i == i0 || i == i1 || i == i2 || i == i3) continue;
+      for (int t = 0; t < 4; ++t)
+        if (tris[t].n.dot(p[i]) - tris[t].d > tol) {
+          outside[t].push_back(i);
+          break;
+        }
+    }
+    std::vector<int> visible, grow, orphans, touched, pending{0, 1, 2, 3};
+    std::vector<std::pair<int, int>> horizon;
+    std::vector<char> mark(tris.size(), 0);  // 1 visible from the eye, 2 tested and not visible
+    while (!pending.empty()) {
+      const int seed_face = pending.back();
+      pending.pop_back();
+      if (!tris[seed_face].alive || outside[seed_face].empty()) continue;
+      int eye = outside[seed_face][0];
+      for (const int i : outside[seed_face])
+        if (tris[seed_face].n.dot(p[i]) > tris[seed_face].n.dot(p[eye])) eye = i;
+      visible.clear();
+      horizon.clear();
+      touched.assign(1, seed_face);
+      grow.assign(1, seed_face);
+      mark[seed_face] = 1;
+      while (!grow.empty()) {
+        const int t = grow.back();
+        grow.pop_back();
+        visible.push_back(t);
+        for (int k = 0; k < 3; ++k) {
+          const int a = tris[t].v[k], b = tris[t].v[(k + 1) % 3];
+          const int u = edge_face.at({b, a});
+          if (mark[u] == 0) {
+            touched.push_back(u);
+            mark[u] = tris[u].n.dot(p[eye]) - tris[u].d > tol ? 1 : 2;
+            if (mark[u] == 1) grow.push_back(u);
+          }
+          if (mark[u] == 2) horizon.emplace_back(a, b);
+        }
+      }
+      for (const int t : touched) mark[t] = 0;
+      orphans.clear();
+      for (const int t : visible) {
+        tris[t].alive = false;
+        for (int k = 0; k < 3; ++k) edge_face.erase({tris[t].v[k], tris[t].v[(k + 1) % 3]});
+        for (const int i : outside[t])
+          if (i != eye) orphans.push_back(i);
+        std::vector<int>().swap(outside[t]);
+      }
+      const int first_new = int(tris.size());
+      for (const auto& [a, b] : horizon) add_tri(a, b, eye);
+      mark.resize(tris.size(), 0);
+      for (const int i : orphans)
+        for (int t = first_new; t < int(tris.size()); ++t)
+          if (tris[t].n.dot(p[i]) - tris[t].d > tol) {
+            outside[t].push_back(i);
+            break;
+          }
+      for (int t = first_new; t < int(tris.size()); ++t)
+        if (!outside[t].empty()) pending.push_back(t);
     }
 
     // Merge: flood from each seed triangle over neighbours lying within tol of the seed's plane.

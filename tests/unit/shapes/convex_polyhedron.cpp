@@ -279,3 +279,17 @@ TEST_CASE("hill-climbing support equals the scan", "[shapes][polyhedron]") {
     CHECK(g.vertices()[g.support_index_from(d, start)].dot(d) == g.support(d).dot(d));
   }
 }
+
+// Quickhull on 5 000 points all on the unit sphere: every point is a vertex, the surface is
+// closed (V − E + F = 2) and triangulated (2E = 3F), and the volume is just below 4π/3.
+TEST_CASE("hull of many points on a sphere keeps them all", "[shapes][polyhedron]") {
+  split_mix64 rng(6);
+  std::vector<vec3<double>> pts;
+  for (int k = 0; k < 5000; ++k) pts.push_back(random_unit(rng));
+  const poly h(pts);
+  CHECK(h.vertex_count() == 5000);
+  CHECK(long(h.vertex_count()) - long(h.edge_count()) + long(h.face_count()) == 2);
+  CHECK(2 * h.edge_count() == 3 * h.face_count());
+  CHECK(h.volume() < 4 * math::pi<double> / 3);
+  CHECK(h.volume() > 0.99 * 4 * math::pi<double> / 3);
+}
