@@ -212,6 +212,10 @@ TEST_CASE("polyhedron-sphere closest point is the exact projection", "[contact][
     const vec3<double> q = to_body(p, pt.position + pt.gap / 2 * m->normal), cb = to_body(p, c);
     CHECK(std::abs(g.plane_distance(q)) < 1e-12);
     CHECK((pt.position - pt.gap / 2 * m->normal - c).norm() == Approx(r).epsilon(1e-12));
+    const auto swapped = contact::collide_sphere_polyhedron(c, r, g, p, 10.0);
+    REQUIRE(swapped);
+    CHECK(swapped->normal == -m->normal);
+    CHECK(swapped->points[0].gap == pt.gap);
     const double depth = g.plane_distance(cb);
     if (depth > 0) {
       ++outside;

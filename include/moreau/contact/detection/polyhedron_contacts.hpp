@@ -290,6 +290,17 @@ template <std::floating_point T>
   return m;
 }
 
+/// Sphere a (centre, radius) against polyhedron b: collide_polyhedron_sphere with the roles
+/// swapped, so the normal points from the polyhedron to the sphere; same point and gap.
+template <std::floating_point T>
+[[nodiscard]] std::optional<contact_manifold<T>> collide_sphere_polyhedron(const vec3<T>& centre_a, T radius_a,
+                                                                           const shapes::convex_polyhedron<T>& b,
+                                                                           const rigid_pose<T>& pose_b, T alert) {
+  auto m = collide_polyhedron_sphere(b, pose_b, centre_a, radius_a, alert);
+  if (m) m->normal = -m->normal;
+  return m;
+}
+
 /// Polyhedra a and b: SAT, then a face manifold (reference face, incident face clipped to it)
 /// or one edge–edge point. nullopt when some axis separates them by more than `alert`.
 template <std::floating_point T>
