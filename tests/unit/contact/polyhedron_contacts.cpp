@@ -231,8 +231,9 @@ TEST_CASE("polyhedron-sphere closest point is the exact projection", "[contact][
   CHECK(inside > 300);
 }
 
-// Polyhedron in a tube: the least gap is R − the largest radial distance of the vertices
-// inside the axial extent; the normal points towards the axis.
+// Polyhedron in a tube (centroid inside): the least gap is R − the largest radial distance of
+// the vertices inside the axial extent, negative through the wall; the normal points towards
+// the axis. A centroid outside the tube is free.
 TEST_CASE("polyhedron-cylinder inner wall gaps", "[contact][polyhedron]") {
   split_mix64 rng(5);
   const poly g = shapes::random_grain<double>({.vertex_count = 10, .equivalent_diameter = 0.2}, 21);
@@ -242,7 +243,10 @@ TEST_CASE("polyhedron-cylinder inner wall gaps", "[contact][polyhedron]") {
     const double rad = 0.7 + 0.3 * rng.uniform(), phi = 2 * math::pi<double> * rng.uniform();
     const pose p{{rad * std::cos(phi), rad * std::sin(phi), 0.5 + 4 * rng.uniform()}, random_rotation(rng)};
     double deepest = std::numeric_limits<double>::infinity();
-    for (const auto& v : g.vertices()) deepest = std::min(deepest, tube.signed_distance(to_world(p, v)));
+    for (const auto& v : g.vertices()) {
+      const vec3<double> x = to_world(p, v);
+      if (x.z() >= 0 && x.z() <= 5) deepest = std::min(deepest, 1.0 - std::hypot(x.x(), x.y()));
+    }
     const auto m = contact::collide_polyhedron_cylinder(g, p, tube, 0.01);
     REQUIRE(m.has_value() == (deepest <= 0.01));
     if (!m) continue;
@@ -253,6 +257,7 @@ TEST_CASE("polyhedron-cylinder inner wall gaps", "[contact][polyhedron]") {
     CHECK(m->normal.dot(vec3<double>(p.position.x(), p.position.y(), 0)) < 0);
   }
   CHECK(hits > 100);
+  CHECK_FALSE(contact::collide_polyhedron_cylinder(g, pose{{1.05, 0, 1}, quat<double>::Identity()}, tube, 0.01));
 }
 
 // Persistence: a resting cube perturbed by a 1e-9 rad tilt and a 1e-12 m shift keeps the same

@@ -183,7 +183,8 @@ template <std::floating_point T>
   return m;
 }
 
-/// Polyhedron a inside a tube (b): every vertex within the axial extent with R − ρ ≤ alert is
+/// Polyhedron a inside a tube (b), centroid within the radius (else free): every vertex within
+/// the axial extent with R − ρ ≤ alert (a vertex through the wall has R − ρ < 0) is
 /// a candidate with the exact radial gap R − ρ. The shared normal is the radial direction
 /// (towards the axis) of the deepest vertex; vertices whose own radial direction is more than
 /// `max_angle` away from it are left out (they belong to another contact region; points along
@@ -196,7 +197,9 @@ template <std::floating_point T>
     T max_angle = T(0.1)) {
   const vec3<T> axis = wall.axis.normalized();
   const boundaries::cylinder<T> tube{wall.origin, axis, wall.radius, wall.length};
-  if (tube.radial_distance(pose_a.position) + a.bounding_radius() < wall.radius - alert) return std::nullopt;
+  const T rho_centre = tube.radial_distance(pose_a.position);
+  // a centroid outside the tube is free (only the inner face is modelled, as for spheres)
+  if (rho_centre > wall.radius || rho_centre + a.bounding_radius() < wall.radius - alert) return std::nullopt;
   struct cand {
     vec3<T> x, n;
     T gap;
@@ -363,22 +366,30 @@ template <std::floating_point T>
   // (w1·e)(u2·f) > 0. Axis N = ea × eb / ‖·‖ pointing out of a, sep = N·(x_b − x_a).
   // Pruning (exact for the result): an edge pair can beat the face axes only with
   // sep_e ≥ sep_f := max(sep_a, sep_b); its edges then pass within |sep_e| ≤ m := max(alert, −sep_f)
-  // of each other (they touch once moved apart along the axis), so an edge of a farther than
-  // r_b + m from b's centre (and vice versa) is skipped.
+  // of each other (they touch once moved apart along the axis), so an edge of a is kept only if
+  // some point of it can lie within m of b: inside b's slab n_b·x ≤ d_b + m of b's best face,
+  // beyond n_a·x ≥ d_a + sep_a − m of a's best face (every point of b is there), and within
+  // r_b + m of b's centre; and vice versa for the edges of b.
   const T margin = std::max(alert, -std::max(sep_a, sep_b));
   const auto near_edges = [](const shapes::convex_polyhedron<T>& shape, const std::vector<vec3<T>>& verts,
-                             const vec3<T>& centre, T reach_sq, std::vector<int>& out) {
+                                   const vec3<T>& centre, T reach_sq, const vec3<T>& n_other, T below,
+                                   const vec3<T>& n_own, T above, std::vector<int>& out) {
     out.clear();
     for (int i = 0; i < int(shape.edges().size()); ++i) {
       const vec3<T>& p = verts[shape.edges()[i].first];
-      const vec3<T> d = verts[shape.edges()[i].second] - p;
+      const vec3<T>& q = verts[shape.edges()[i].second];
+      if (std::min(n_other.dot(p), n_other.dot(q)) > below) continue;
+      if (std::max(n_own.dot(p), n_own.dot(q)) < above) continue;
+      const vec3<T> d = q - p;
       const T t = std::clamp((centre - p).dot(d) / d.squaredNorm(), T(0), T(1));
       if ((p + t * d - centre).squaredNorm() <= reach_sq) out.push_back(i);
     }
   };
   const T reach_b = b.bounding_radius() + margin, reach_a = a.bounding_radius() + margin;
-  near_edges(a, w.vertices_a, pose_b.position, reach_b * reach_b, w.near_a);
-  near_edges(b, w.vertices_b, pose_a.position, reach_a * reach_a, w.near_b);
+  near_edges(a, w.vertices_a, pose_b.position, reach_b * reach_b, w.normals_b[face_b], w.offsets_b[face_b] + margin,
+             w.normals_a[face_a], w.offsets_a[face_a] + sep_a - margin, w.near_a);
+  near_edges(b, w.vertices_b, pose_a.position, reach_a * reach_a, w.normals_a[face_a], w.offsets_a[face_a] + margin,
+             w.normals_b[face_b], w.offsets_b[face_b] + sep_b - margin, w.near_b);
   T sep_e = -std::numeric_limits<T>::infinity();
   int edge_a = -1, edge_b = -1;
   vec3<T> axis_e = vec3<T>::Zero();
