@@ -4,7 +4,9 @@
 // coordinate s = (x − origin)·a and radial vector ρ = (x − origin) − s a:
 //   d(x) = radius − ‖ρ‖,   n(x) = −ρ/‖ρ‖ (towards the axis),
 // and d = +inf outside 0 ≤ s ≤ length: beyond its ends the tube cannot be touched, so a
-// bead leaving the canon is free at once (MODEL.md §2.4).
+// bead leaving the canon is free at once (MODEL.md §2.4). A centre outside the tube (‖ρ‖ > R)
+// is free too: only the inner face is modelled, and a bead that spread past the exit and
+// comes back beside the tube must not be pulled through the wall.
 #pragma once
 
 #include <concepts>
@@ -35,7 +37,8 @@ template <std::floating_point T> struct cylinder {
   }
   [[nodiscard]] T signed_distance(const vec3<T>& x) const noexcept {
     if (!within_extent(x)) return std::numeric_limits<T>::infinity();
-    return radius - radial_distance(x);
+    const T rho = radial_distance(x);
+    return rho > radius ? std::numeric_limits<T>::infinity() : radius - rho;
   }
   /// Towards the axis. On the axis itself every radial direction is as good: one is chosen.
   [[nodiscard]] vec3<T> normal_at(const vec3<T>& x) const noexcept {

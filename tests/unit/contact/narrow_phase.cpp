@@ -46,7 +46,8 @@ TEST_CASE("sphere-plane narrow phase", "[contact][narrow_phase]") {
 }
 
 // Inner wall of a tube: a sphere inside touches when its distance to the axis exceeds
-// R − r; the normal points to the axis; outside the axial extent nothing touches.
+// R − r; the normal points to the axis; outside the axial extent, or outside the tube,
+// nothing touches.
 TEST_CASE("sphere-cylinder (inner wall) narrow phase", "[contact][narrow_phase]") {
   const boundaries::cylinder<double> tube =
       boundaries::cylinder<double>{{0, 0, -1}, {0, 0, 2}, 0.5, 1.0}.normalized();  // z ∈ [−1, 0]
@@ -58,6 +59,7 @@ TEST_CASE("sphere-cylinder (inner wall) narrow phase", "[contact][narrow_phase]"
   CHECK_FALSE(contact::collide_sphere_wall(vec3<double>{0.1, 0.0, -0.5}, r, tube, 0.0));  // well inside
   CHECK_FALSE(contact::collide_sphere_wall(vec3<double>{0.45, 0.0, 0.2}, r, tube, 0.0));  // past the exit
   CHECK_FALSE(contact::collide_sphere_wall(vec3<double>{0.45, 0.0, -1.2}, r, tube, 0.0)); // before the inlet
+  CHECK_FALSE(contact::collide_sphere_wall(vec3<double>{0.7, 0.0, -0.5}, r, tube, 0.0));  // beside the tube, outside
   // Exactly touching the wall: gap 0 (binary fractions).
   const auto touching = contact::collide_sphere_wall(vec3<double>{0.375, 0.0, -0.5}, 0.125, tube, 0.0);
   REQUIRE(touching);
