@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include <moreau/io/vtk.hpp>
 #include <moreau/jet.hpp>
 
 namespace {
@@ -96,6 +97,8 @@ void print_help() {
   std::printf("  %-18s %-6s %s\n", "--jobs", "-", "study points run in parallel (default: the core count)");
   std::printf("  %-18s %-6s %s\n", "--out", "dir", "folder for study.csv, rings_*.csv, force.csv (default .)");
   std::printf("  %-18s %-6s %s\n", "--csv", "file", "write F(t) of a single run as t_s,F_N");
+  std::printf("  %-18s %-6s %s\n", "--vtk", "prefix", "write the particles as legacy VTK files <prefix>_NNNNNN.vtk (ParaView)");
+  std::printf("  %-18s %-6s %s\n", "--vtk-every", "-", "steps between two VTK files (default 500)");
   std::printf("  %-18s %-6s %s\n", "--help", "", "this list");
 }
 
@@ -108,8 +111,8 @@ struct point_result {
   double wall_s = 0;
 };
 
-template <class Progress>
-point_result run_point(jet_parameters p, int seeds, Progress&& progress) {
+template <class Progress, class Observer = moreau::null_observer>
+point_result run_point(jet_parameters p, int seeds, Progress&& progress, Observer&& observer = {}) {
   point_result out;
   out.h_mm = p.standoff * 1e3;
   out.cv_percent = p.abrasive_volume_ratio * 100;
@@ -117,7 +120,7 @@ point_result run_point(jet_parameters p, int seeds, Progress&& progress) {
   const std::uint64_t first_seed = p.seed;
   for (int k = 0; k < seeds; ++k) {
     p.seed = first_seed + std::uint64_t(k);
-    out.runs.push_back(moreau::jet::run_jet(p, [&](double f) { progress((k + f) / seeds); }));
+    out.runs.push_back(moreau::jet::run_jet(p, [&](double f) { progress((k + f) / seeds); }, observer));
     out.ensemble.runs.push_back(moreau::jet::analyze(out.runs.back()));
   }
   const auto stats = [&](auto field) {
@@ -224,7 +227,8 @@ int main(int argc, char** argv) {
   bool study = false;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::filesystem::path out_dir = ".";
-  std::string csv;
+  std::string csv, vtk_prefix;
+  double vtk_every = 500;
   const auto options = numeric_options();
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -248,6 +252,8 @@ int main(int argc, char** argv) {
     else if (flag == "--jobs") jobs = static_cast<unsigned>(parse_number(flag, value(), 1, 256));
     else if (flag == "--out") out_dir = value();
     else if (flag == "--csv") csv = value();
+    else if (flag == "--vtk") vtk_prefix = value();
+    else if (flag == "--vtk-every") vtk_every = parse_number(flag, value(), 1, 1e9);
     else if (flag == "--study") {
       const std::string what = value();
       if (what != "paper") fail("--study: '" + what + "' is not a known study (accepted: paper)");
@@ -312,7 +318,12 @@ int main(int argc, char** argv) {
     const auto progress = [&](double f) {
       if (terminal) std::fprintf(stderr, "\r[flight %3.0f %%]%s", 100 * f, f >= 1 ? "\n" : "");
     };
-    const point_result r = run_point(p, seeds, progress);
+    const point_result r =
+        vtk_prefix.empty()
+            ? run_point(p, seeds, progress)
+            : run_point(p, seeds, progress,
+                        moreau::io::vtk_writer({.prefix = (out_dir / vtk_prefix).string(),
+                                                .every_n_steps = static_cast<std::uint64_t>(vtk_every)}));
     if (seeds == 1) {
       print_details(r.runs.front(), r.ensemble.runs.front());
     } else {

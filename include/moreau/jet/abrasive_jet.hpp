@@ -20,6 +20,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <moreau/core/error.hpp>
@@ -34,6 +35,7 @@
 #include <moreau/report/run_report.hpp>
 #include <moreau/scene/defaults.hpp>
 #include <moreau/scene/integrate.hpp>
+#include <moreau/scene/observers.hpp>
 #include <moreau/scene/world.hpp>
 
 namespace moreau::jet {
@@ -194,9 +196,10 @@ struct no_progress {
 };
 
 /// Steps 1–7: prepares the sample and runs the jet onto the target. O(N) per step.
-/// `progress(fraction)` is called about every 2 % of the flight (e.g. to draw a progress line).
-template <class Progress = no_progress>
-[[nodiscard]] jet_run run_jet(const jet_parameters& p, Progress&& progress = {}) {
+/// `progress(fraction)` is called about every 2 % of the flight (e.g. to draw a progress line);
+/// `observer(world, report)` after every flight step (e.g. an io::vtk_writer).
+template <class Progress = no_progress, class Observer = null_observer>
+[[nodiscard]] jet_run run_jet(const jet_parameters& p, Progress&& progress = {}, Observer&& observer = {}) {
   p.validate();
   jet_run run;
   run.parameters = p;
@@ -329,6 +332,7 @@ template <class Progress = no_progress>
     step_report r = w.step(run.time_step);
     const auto t_obs = std::chrono::steady_clock::now();
     (*run.sensor)(w, r);
+    observer(std::as_const(w), std::as_const(r));
     run.beads_removed += sinks.apply(w);
     r.observer_seconds = detail::seconds_since(t_obs);
     run.flight.add(r);
