@@ -3,4 +3,5 @@
 #pragma once
 
 #include <moreau/shapes/concepts.hpp>
+#include <moreau/shapes/convex_polyhedron.hpp>
 #include <moreau/shapes/sphere.hpp>

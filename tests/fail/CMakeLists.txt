@@ -41,3 +41,4 @@ moreau_add_fail_test(config_bad_drag "moreau::world: Config::drag must model mor
 moreau_add_fail_test(config_friction_without_rotation "a law with friction needs rotating bodies .spheres roll.")
 moreau_add_fail_test(config_compliant_with_moreau_jean "an event-capturing integrator .moreau_jean. needs a non-smooth contact law")
 moreau_add_fail_test(config_nonsmooth_with_explicit "an explicit integrator .symplectic_euler, velocity_verlet. needs a compliant contact law")
+moreau_add_fail_test(config_polyhedra_without_rotation "moreau::world: non-spherical shapes must rotate; use moreau::rigid_body")

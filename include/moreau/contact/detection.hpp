@@ -3,5 +3,6 @@
 #pragma once
 
 #include <moreau/contact/detection/concepts.hpp>
+#include <moreau/contact/detection/polyhedron_contacts.hpp>
 #include <moreau/contact/detection/sphere_contacts.hpp>
 #include <moreau/contact/detection/uniform_grid.hpp>
