@@ -21,6 +21,7 @@
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
 #include <moreau/report/solve_report.hpp>
+#include <moreau/solvers/lmgc90_norms.hpp>
 
 namespace moreau::solvers {
 
@@ -197,40 +198,16 @@ namespace detail {
 /// N counts contacts with r¹_n > 0. natural_map_error is filled at r⁰. O(nnz(W)).
 [[nodiscard]] inline convergence_measures lmgc90_measures(const local_problem& p, const Eigen::VectorXd& current,
                                                           const Eigen::VectorXd& solved) {
-  double sum_dvdv = 0, max_dvdv = 0, sum_dvdvrr = 0, max_dvdvrr = 0, sum_dvor = 0, sum_wrr = 0, sum_wrwr = 0;
-  std::size_t loaded = 0;
+  lmgc90_norm_sums sums;
   for (std::size_t a = 0; a < p.contact_count(); ++a) {
     const Eigen::Index i = Eigen::Index(3 * a);
     const Eigen::Matrix3d& w = p.delassus.diagonal_block(a);
     const Eigen::Vector3d r0 = current.segment<3>(i);
     const Eigen::Vector3d r1 = solved.segment<3>(i);
-    const Eigen::Vector3d wr0 = w * r0;
-    const Eigen::Vector3d wr1 = w * r1;
-    const Eigen::Vector3d dv = wr0 - wr1;
-    const Eigen::Vector3d rbar = (r0 + r1) / 2;
-    const double dvdv = dv.squaredNorm();
-    sum_dvdv += dvdv;
-    max_dvdv = std::max(max_dvdv, dvdv);
-    const double dvdvrr = dvdv * rbar.squaredNorm();
-    sum_dvdvrr += dvdvrr;
-    max_dvdvrr = std::max(max_dvdvrr, dvdvrr);
-    sum_dvor += rbar.dot(dv);
-    sum_wrr += 0.5 * (wr0.dot(r0) + wr1.dot(r1));
-    sum_wrwr += 0.5 * (wr0.squaredNorm() + wr1.squaredNorm());
-    if (r1[0] > 0) ++loaded;
+    sums.add(r0, r1, Eigen::Vector3d(w * r0), Eigen::Vector3d(w * r1));
   }
   convergence_measures m;
-  m.loaded_contacts = loaded;
-  if (loaded > 0 && sum_wrwr > 0 && sum_wrr > 0) {
-    const double n = double(loaded);
-    const double quad_wr = std::sqrt(sum_wrwr / n);
-    const double mean_wrr = sum_wrr / n;
-    m.quad_dv = std::sqrt(sum_dvdv / n) / quad_wr;
-    m.maxm_dv = std::sqrt(max_dvdv) / quad_wr;
-    m.quad_dvr = std::sqrt(sum_dvdvrr / n) / mean_wrr;
-    m.maxm_dvr = std::sqrt(max_dvdvrr) / mean_wrr;
-    m.mean_dv_or = sum_dvor / sum_wrr;
-  }
+  sums.finish(m);
   m.natural_map_error = natural_map_error(p, current);
   return m;
 }

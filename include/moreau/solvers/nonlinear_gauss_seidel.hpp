@@ -27,6 +27,7 @@
 #include <moreau/solvers/concepts.hpp>
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/convergence.hpp>
+#include <moreau/solvers/lmgc90_norms.hpp>
 
 namespace moreau::solvers {
 
@@ -88,30 +89,16 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   /// Both families of convergence measures at the current impulses, without changing them.
   template <class Record> static convergence_measures measure(const contact::contact_problem<Record>& problem) {
     using T = typename contact::contact_problem<Record>::scalar;
-    double sum_dvdv = 0, max_dvdv = 0, sum_dvdvrr = 0, max_dvdvrr = 0, sum_dvor = 0, sum_wrr = 0, sum_wrwr = 0;
+    lmgc90_norm_sums sums;
     double sum_f = 0, sum_q = 0, sum_r = 0, sum_u = 0;
-    std::size_t loaded = 0;
     for (std::size_t k = 0; k < problem.size(); ++k) {
       const Record& c = problem.contacts[k];
       const auto u = problem.local_velocity(c);
       const auto r0 = c.impulse;
       const auto r1 = contact::local_solution(c, u);
-      // W = diag(w_n, w_t, w_t): Δv = W(r⁰ − r¹), Wr⁰, Wr¹ from one diagonal (2 divisions).
+      // W = diag(w_n, w_t, w_t): Wr⁰, Wr¹ from one diagonal (2 divisions).
       const auto w = contact::delassus_diagonal(c);
-      const auto wr0 = scale(w, r0);
-      const auto wr1 = scale(w, r1);
-      const auto dv = decltype(r0)(wr0 - wr1);
-      const auto rbar = decltype(r0)((r0 + r1) / T(2));
-      const double dvdv = double(square(dv));
-      sum_dvdv += dvdv;
-      max_dvdv = std::max(max_dvdv, dvdv);
-      const double dvdvrr = dvdv * double(square(rbar));
-      sum_dvdvrr += dvdvrr;
-      max_dvdvrr = std::max(max_dvdvrr, dvdvrr);
-      sum_dvor += double(dot(rbar, dv));
-      sum_wrr += 0.5 * double(dot(wr0, r0) + dot(wr1, r1));
-      sum_wrwr += 0.5 * double(square(wr0) + square(wr1));
-      if (normal_of(r1) > T(0)) ++loaded;
+      sums.add(r0, r1, decltype(r0)(scale(w, r0)), decltype(r0)(scale(w, r1)));
 
       // Natural map (Siconos fc3d_compute_error): u_full = W r + q = H^T v + bias e_N.
       auto u_full = u;
@@ -131,24 +118,14 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       sum_u += double(square(u_full));
     }
     convergence_measures m;
-    m.loaded_contacts = loaded;
     // LMGC90's norms are relative to the reactions themselves; when the velocity change the
     // reactions make, QuadWR, is below 1e-10 of the RMS free velocity (a plug in free flight,
     // a released sample) they only measure round-off, and the problem is solved as it stands.
     const double q_rms2 = sum_q / double(problem.size());
-    const bool negligible = sum_wrwr / double(std::max<std::size_t>(loaded, 1)) <= 1e-20 * q_rms2;
-    if (loaded > 0 && sum_wrwr > 0 && sum_wrr > 0 && !negligible) {
-      const double n = double(loaded);
-      const double quad_wr = std::sqrt(sum_wrwr / n);
-      const double mean_wrr = sum_wrr / n;
-      m.quad_dv = std::sqrt(sum_dvdv / n) / quad_wr;
-      m.maxm_dv = std::sqrt(max_dvdv) / quad_wr;
-      m.quad_dvr = std::sqrt(sum_dvdvrr / n) / mean_wrr;
-      m.maxm_dvr = std::sqrt(max_dvdvrr) / mean_wrr;
-      m.mean_dv_or = sum_dvor / sum_wrr;
-    }
-    const double scale = std::sqrt(std::max({sum_q, sum_r, sum_u}));
-    m.natural_map_error = scale > std::numeric_limits<double>::epsilon() ? std::sqrt(sum_f) / scale : std::sqrt(sum_f);
+    sums.finish(m, sums.sum_wrwr / double(std::max<std::size_t>(sums.loaded, 1)) <= 1e-20 * q_rms2);
+    const double norm_scale = std::sqrt(std::max({sum_q, sum_r, sum_u}));
+    m.natural_map_error =
+        norm_scale > std::numeric_limits<double>::epsilon() ? std::sqrt(sum_f) / norm_scale : std::sqrt(sum_f);
     return m;
   }
 
@@ -170,9 +147,6 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   }
   template <class V> static auto square(const V& v) noexcept {
     if constexpr (std::is_arithmetic_v<V>) return v * v; else return v.squaredNorm();
-  }
-  template <class V> static auto dot(const V& a, const V& b) noexcept {
-    if constexpr (std::is_arithmetic_v<V>) return a * b; else return a.dot(b);
   }
   template <class V> static auto& normal_of(V& v) noexcept {
     if constexpr (std::is_arithmetic_v<V>) return v; else return v[0];
