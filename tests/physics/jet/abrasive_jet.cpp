@@ -105,3 +105,31 @@ TEST_CASE("default AWJ scene: momentum balance within 5 percent", "[jet][physics
   CHECK(r.profile.mean_force == Approx(r.force_eq5).epsilon(0.05));
   CHECK(r.fit.correlation_percent > 95.0);
 }
+
+// The industrial jet (p = 380 MPa, v0 ≈ 855 m/s, MODEL.md §7 extreme variant) on a short
+// column: no bead ever gets through the target plane (no tunnelling at the default step),
+// no NaN, every step converged, and the force is of the order of the momentum flux.
+TEST_CASE("the industrial jet at 855 m/s stays on the right side of the target", "[jet][stability]") {
+  jet::jet_parameters p;
+  p.pressure = 380e6;
+  p.column_height = 1.5e-3;
+  p.standoff = 2e-3;
+  p.sweeps_per_check = 10;
+  const double plane = -p.standoff;
+  double lowest = 1;
+  bool finite = true;
+  const auto watch = [&](const world<jet::jet_config>& w, const step_report&) {
+    for (std::size_t i = 0; i < w.body_count(); ++i) {
+      lowest = std::min(lowest, w.bodies().position[i].z() - w.bodies().shape[i].radius - plane);
+      finite = finite && math::all_finite(w.bodies().position[i]);
+    }
+  };
+  const auto run = jet::run_jet(p, jet::no_progress{}, watch);
+  CHECK(run.exit_velocity == Approx(0.98 * std::sqrt(2 * 380e6 / 1000.0)));
+  CHECK(finite);
+  CHECK(lowest > -1e-3 * p.bead_diameter_min);
+  CHECK(run.flight.unconverged_steps == 0);
+  const auto r = jet::analyze(run);
+  CHECK(r.momentum_balance > 0.7);
+  CHECK(r.momentum_balance < 1.3);
+}
