@@ -6,7 +6,8 @@
 // exit plane → impact on the target plane at stand-off h, sensed ring by ring.
 //
 // Geometry (MODEL.md §7): jet axis along −z, canon = inner wall of the tube x² + y² ≤ R_c²,
-// 0 ≤ z ≤ L_c; exit plane z = 0 (also the temporary floor); target plane z = −h, normal +z.
+// 0 ≤ z ≤ L_c (from z = d_max in flight, see below); exit plane z = 0 (also the temporary
+// floor); target plane z = −h, normal +z.
 // Beads that leave the region of interest (radially beyond the sink radius, or resting on the
 // target longer than the stop time) are removed so the cost stays bounded.
 #pragma once
@@ -245,8 +246,17 @@ template <class Progress = no_progress, class Observer = null_observer>
   const auto abrasive = w.add_material({.density = p.abrasive_density});
   const auto steel = w.add_material({.density = 7800});
   const double canon_length = std::max(5e-3, 1.5 * deposit.bed_height);
-  w.add(boundaries::cylinder<double>{.origin = {0, 0, 0}, .axis = {0, 0, 1}, .radius = R, .length = canon_length},
-        steel);
+  // The canon while the sample settles on the floor: down to the floor.
+  const auto canon_settling = w.add(
+      boundaries::cylinder<double>{.origin = {0, 0, 0}, .axis = {0, 0, 1}, .radius = R, .length = canon_length}, steel);
+  // The canon in flight ends one largest diameter above the exit plane, so the beads of the
+  // layer touching the target at h = 0 are out of the tube and can escape sideways, as the
+  // water does; for h > 0 the 0.24 mm it cuts off does not matter (beads leave at v0).
+  const double r_largest = p.bead_diameter_max;
+  const auto canon_flight = w.add(boundaries::cylinder<double>{.origin = {0, 0, r_largest}, .axis = {0, 0, 1},
+                                                               .radius = R, .length = canon_length - r_largest},
+                                  steel);
+  w.set_wall_enabled(canon_flight, false);
   const auto floor = w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, steel);
   const auto target = w.add(boundaries::plane<double>{.point = {0, 0, -p.standoff}, .normal = {0, 0, 1}}, steel);
   w.set_wall_enabled(target, false);
@@ -309,6 +319,8 @@ template <class Progress = no_progress, class Observer = null_observer>
 
   // 5. Launch: floor removed, target in place, every bead at (0, 0, −v0), no spin.
   w.set_wall_enabled(floor, false);
+  w.set_wall_enabled(canon_settling, false);
+  w.set_wall_enabled(canon_flight, true);
   w.set_wall_enabled(target, true);
   for (std::size_t i = 0; i < w.body_count(); ++i) {
     w.bodies().velocity[i] = {0, 0, -v0};
