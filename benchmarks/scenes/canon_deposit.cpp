@@ -21,18 +21,12 @@ namespace {
 
 using namespace moreau;
 
-/// The non-smooth default: signorini_coulomb + NLGS (QM/16, shuffled) + moreau_jean.
-struct nscd_config : defaults<double> {};
+using bench::hertz_mindlin_config;
+using bench::nscd_config;
 
-/// The compliant policy set LIGGGHTS and YADE run: Hertz–Mindlin + velocity Verlet.
-struct hertz_mindlin_config : defaults<double> {
-  using contact_law = contact::hertz_mindlin;
-  using integrator = integrators::velocity_verlet;
-};
-
-constexpr double density = 2500.0;      // [kg/m³]
-constexpr double friction = 0.3;        // [-]
-constexpr double restitution = 0.5;     // [-]
+constexpr double density = bench::scene_density;
+constexpr double friction = bench::scene_friction;
+constexpr double restitution = bench::scene_restitution;
 constexpr double young_modulus = 1e7;   // the scene's E for compliant codes [Pa]
 constexpr double poisson_ratio = 0.3;   // [-]
 constexpr double check_after = 2e-3;    // the stop rule is checked from this time on [s]

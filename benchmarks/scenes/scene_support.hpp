@@ -24,6 +24,20 @@
 
 namespace moreau::bench {
 
+/// The non-smooth default: signorini_coulomb + NLGS (QM/16, shuffled) + moreau_jean.
+struct nscd_config : defaults<double> {};
+
+/// The compliant policy set LIGGGHTS and YADE run: Hertz–Mindlin + velocity Verlet.
+struct hertz_mindlin_config : defaults<double> {
+  using contact_law = contact::hertz_mindlin;
+  using integrator = integrators::velocity_verlet;
+};
+
+/// Material of both scenes (../shared/scenes/README.md).
+inline constexpr double scene_density = 2500.0;   ///< [kg/m³]
+inline constexpr double scene_friction = 0.3;     ///< [-]
+inline constexpr double scene_restitution = 0.5;  ///< [-]
+
 /// Folder of the shipped scene files: the CMake definition when built by benchmarks/CMakeLists.txt,
 /// otherwise ../shared/scenes beside the repository, found from this header's own path.
 inline std::filesystem::path scenes_folder() {

@@ -11,21 +11,16 @@
 #include <moreau/contact/detection/polyhedron_contacts.hpp>
 #include <moreau/core/random.hpp>
 #include <moreau/shapes/convex_polyhedron.hpp>
+#include "../random_geometry.hpp"
 
 using namespace moreau;
+using test::random_rotation;
+using test::random_unit;
 using poly = shapes::convex_polyhedron<double>;
 using pose = contact::rigid_pose<double>;
 
 namespace {
 
-vec3<double> random_unit(split_mix64& rng) {
-  const double z = 2 * rng.uniform() - 1, phi = 2 * math::pi<double> * rng.uniform();
-  const double rho = std::sqrt(1 - z * z);
-  return {rho * std::cos(phi), rho * std::sin(phi), z};
-}
-quat<double> random_rotation(split_mix64& rng) {
-  return quat<double>(Eigen::AngleAxis<double>(math::pi<double> * rng.uniform(), random_unit(rng)));
-}
 vec3<double> to_world(const pose& p, const vec3<double>& x) { return p.position + p.orientation * x; }
 vec3<double> to_body(const pose& p, const vec3<double>& x) { return p.orientation.conjugate() * (x - p.position); }
 double min_gap(const contact::contact_manifold<double>& m) {
