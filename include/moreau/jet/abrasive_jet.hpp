@@ -75,8 +75,8 @@ struct jet_parameters {
   double time_step = 0.0;                ///< Δt [s]; 0 = v0 Δt = displacement_fraction · r_min
   double displacement_fraction = 0.02;   ///< v0 Δt / r_min when time_step = 0 [-]
   double tolerance = 1.666e-4;           ///< NLGS QM/16 tolerance [-]
-  int sweeps_per_check = 50;             ///< NLGS sweeps per check [-]
-  int max_checks = 200;                  ///< NLGS check cap [-]
+  int sweeps_per_check = 10;             ///< NLGS sweeps per check (10: see benchmarks/README.md, "check schedule") [-]
+  int max_checks = 1000;                 ///< NLGS check cap: at most 10 000 sweeps per step [-]
   // Settling on the temporary floor
   double settle_time_step = 2e-5;        ///< [s]
   int settle_max_steps = 4000;           ///< cap [-]
@@ -249,12 +249,19 @@ template <class Progress = no_progress, class Observer = null_observer>
   // The canon while the sample settles on the floor: down to the floor.
   const auto canon_settling = w.add(
       boundaries::cylinder<double>{.origin = {0, 0, 0}, .axis = {0, 0, 1}, .radius = R, .length = canon_length}, steel);
-  // The canon in flight ends one largest diameter above the exit plane, so the beads of the
-  // layer touching the target at h = 0 are out of the tube and can escape sideways, as the
-  // water does; for h > 0 the 0.24 mm it cuts off does not matter (beads leave at v0).
-  const double r_largest = p.bead_diameter_max;
-  const auto canon_flight = w.add(boundaries::cylinder<double>{.origin = {0, 0, r_largest}, .axis = {0, 0, 1},
-                                                               .radius = R, .length = canon_length - r_largest},
+  // The canon in flight ends a clearance c = max(d_max, 5 d̄ − h) above the exit plane.
+  // For h ≥ 5 d̄ − d_max (0.66 mm by default) c = d_max: the beads of the layer touching the
+  // target are out of the tube and escape sideways, and since beads leave at v0 the 0.24 mm cut
+  // off does not matter. At h = 0 the target closes the tube: a slit of one or two bead
+  // diameters between tube end and target clogs like a silo orifice (beads arch over it; F fell
+  // below 5 N within 10 µs), so the slit is widened to 5 mean diameters, an orifice size at
+  // which granular discharge rarely jams (Zuriguel et al., PRE 71, 2005), and the jet spreads.
+  const double mean_diameter = 0.5 * (p.bead_diameter_min + p.bead_diameter_max);
+  const double clearance = std::max(p.bead_diameter_max, 5 * mean_diameter - p.standoff);
+  require(clearance < canon_length, "moreau::jet::run_jet",
+          "the canon is shorter than its clearance above the target; bead_diameter_max", p.bead_diameter_max);
+  const auto canon_flight = w.add(boundaries::cylinder<double>{.origin = {0, 0, clearance}, .axis = {0, 0, 1},
+                                                               .radius = R, .length = canon_length - clearance},
                                   steel);
   w.set_wall_enabled(canon_flight, false);
   const auto floor = w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, steel);
@@ -375,8 +382,13 @@ struct jet_result {
 /// `active_fraction` of its maximum is eligible: otherwise the long tail of a few beads resting
 /// on the target would be the "longest flat run". The profile is then averaged over the raw
 /// impulses of the window; window_sensitivity reports how much rG and Pmax move with it.
+/// The search starts `front_transits` bead transits after the first contact with the target:
+/// the first step stops at once the whole column of beads in contact behind the front (rigid
+/// contacts carry the impulse through it in one step: 15 % of the momentum at h = 0), and the
+/// moving average would spread that one spike into a flat, high first microsecond.
 struct window_rule {
   double transit_times = 6.0;      ///< moving average length in bead transits d̄/v0 (≈ 3.4 µs by default) [-]
+  double front_transits = 1.0;     ///< the front: steps this many transits after the first impact are left out [-]
   double relative_band = 0.15;     ///< the smoothed F stays within ±15 % of one level [-]
   double active_fraction = 0.25;   ///< F_smoothed must exceed this × its maximum [-]
 };
@@ -389,9 +401,15 @@ struct window_rule {
   const double mean_diameter = 0.5 * (run.parameters.bead_diameter_min + run.parameters.bead_diameter_max);
   const auto samples = static_cast<std::size_t>(
       std::max(1.0, std::round(rule.transit_times * mean_diameter / (run.exit_velocity * run.time_step))));
-  // Mask the inactive part: find_plateau breaks runs at non-positive samples.
+  // Mask the front and the inactive part: find_plateau breaks runs at non-positive samples.
   std::vector<double> masked = sensor.forces();
   {
+    const auto front = static_cast<std::size_t>(
+        std::round(rule.front_transits * mean_diameter / (run.exit_velocity * run.time_step)));
+    std::size_t first_impact = 0;
+    while (first_impact < masked.size() && !(masked[first_impact] > 0)) ++first_impact;
+    const std::size_t front_end = std::min(masked.size(), first_impact + front);
+    std::fill(masked.begin(), masked.begin() + std::ptrdiff_t(front_end), 0.0);
     std::vector<double> smooth(masked.size(), 0.0);
     double sum = 0, peak = 0;
     for (std::size_t i = 0; i < masked.size(); ++i) {
@@ -400,7 +418,8 @@ struct window_rule {
       smooth[i] = sum / double(std::min(i + 1, samples));
       peak = std::max(peak, smooth[i]);
     }
-    require(peak > 0, "moreau::jet::analyze", "no force reached the target; peak force", peak);
+    require(peak > 0, "moreau::jet::analyze",
+            "no force reached the target after the front (window_rule::front_transits); peak force", peak);
     for (std::size_t i = 0; i < masked.size(); ++i)
       if (smooth[i] < rule.active_fraction * peak) masked[i] = 0.0;
   }
