@@ -24,6 +24,8 @@
 #include <moreau/io/vtk.hpp>
 #include <moreau/jet.hpp>
 
+#include "plots.hpp"
+
 namespace {
 
 using moreau::jet::jet_parameters;
@@ -95,9 +97,10 @@ void print_help() {
   std::printf("  %-18s %-6s %s\n", "--seeds", "-", "samples per point: an ensemble, mean and spread (default 1)");
   std::printf("  %-18s %-6s %s\n", "--study", "paper", "the paper's parameter study: Cv = 0 at h = 0, 3 .. 10 mm; h = 10 mm at Cv = 1 .. 5 %");
   std::printf("  %-18s %-6s %s\n", "--jobs", "-", "study points run in parallel (default: the core count)");
-  std::printf("  %-18s %-6s %s\n", "--out", "dir", "folder for study.csv, rings_*.csv, force.csv (default .)");
+  std::printf("  %-18s %-6s %s\n", "--out", "dir", "folder of every file written (default .)");
   std::printf("  %-18s %-6s %s\n", "--csv", "file", "write F(t) of a single run as t_s,F_N");
-  std::printf("  %-18s %-6s %s\n", "--vtk", "prefix", "write the particles as legacy VTK files <prefix>_NNNNNN.vtk (ParaView)");
+  std::printf("  %-18s %-6s %s\n", "--plots", "", "single run: rings.csv, force.csv and, with gnuplot, rings.png, force.png (a study always plots)");
+  std::printf("  %-18s %-6s %s\n", "--vtk", "prefix", "write the particles (<prefix>_NNNNNN.vtk) and the target pressure field (<prefix>_target_*.vtk) for ParaView");
   std::printf("  %-18s %-6s %s\n", "--vtk-every", "-", "steps between two VTK files (default 500)");
   std::printf("  %-18s %-6s %s\n", "--help", "", "this list");
 }
@@ -229,6 +232,7 @@ int main(int argc, char** argv) {
   std::filesystem::path out_dir = ".";
   std::string csv, vtk_prefix;
   double vtk_every = 500;
+  bool plots = false;
   const auto options = numeric_options();
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -252,6 +256,7 @@ int main(int argc, char** argv) {
     else if (flag == "--jobs") jobs = static_cast<unsigned>(parse_number(flag, value(), 1, 256));
     else if (flag == "--out") out_dir = value();
     else if (flag == "--csv") csv = value();
+    else if (flag == "--plots") plots = true;
     else if (flag == "--vtk") vtk_prefix = value();
     else if (flag == "--vtk-every") vtk_every = parse_number(flag, value(), 1, 1e9);
     else if (flag == "--study") {
@@ -305,10 +310,15 @@ int main(int argc, char** argv) {
              "window_start_us,window_end_us,force_eq5_n,force_mass_conservation_n,beads,wall_s\n";
       for (const auto& r : results) {
         write_study_row(out, r);
-        char name[64];
+        char name[64], title[96];
         std::snprintf(name, sizeof name, "rings_h%g_cv%g.csv", r.h_mm, r.cv_percent);
         write_rings(out_dir / name, r);
+        std::snprintf(title, sizeof title, "ring pressures, h = %g mm, Cv = %g %%, %zu seeds", r.h_mm, r.cv_percent,
+                      r.runs.size());
+        awj_plots::ring_profile(out_dir, name, title);
       }
+      out.close();
+      awj_plots::study(out_dir);
       std::printf("study: %zu points x %d seeds on %u jobs in %.1f s; wrote %s\n", points.size(), seeds, jobs,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                   (out_dir / "study.csv").string().c_str());
@@ -338,12 +348,29 @@ int main(int argc, char** argv) {
                   r.ensemble.peak_pressure.standard_deviation * 1e-6);
     }
     print_result_line(r);
+    if (plots && csv.empty()) csv = "force.csv";
     if (!csv.empty()) {
       std::ofstream out(out_dir / csv);
       moreau::require(bool(out), "awj_jet", "cannot write the CSV file", csv);
       out << "t_s,F_N\n";
+      out.precision(10);
       const auto& sensor = *r.runs.front().sensor;
       for (std::size_t k = 0; k < sensor.step_count(); ++k) out << sensor.times()[k] << ',' << sensor.forces()[k] << '\n';
+    }
+    if (plots) {
+      write_rings(out_dir / "rings.csv", r);
+      char title[96];
+      std::snprintf(title, sizeof title, "ring pressures, h = %g mm, Cv = %g %%", r.h_mm, r.cv_percent);
+      awj_plots::ring_profile(out_dir, "rings.csv", title);
+      const auto& window = r.ensemble.runs.front().profile;
+      awj_plots::force_history(out_dir, csv, window.window_begin, window.window_end, window.mean_force);
+    }
+    if (!vtk_prefix.empty()) {
+      const auto files = moreau::jet::write_target_field_vtk((out_dir / vtk_prefix).string(),
+                                                             static_cast<std::uint64_t>(vtk_every), r.runs.front(),
+                                                             r.ensemble.runs.front());
+      std::printf("vtk: wrote %llu target pressure files %s_target_*.vtk beside the particle files\n",
+                  static_cast<unsigned long long>(files), (out_dir / vtk_prefix).string().c_str());
     }
     return 0;
   } catch (const moreau::error& e) {

@@ -7,4 +7,5 @@
 #include <moreau/jet/deposit.hpp>
 #include <moreau/jet/granulometry.hpp>
 #include <moreau/jet/phases.hpp>
+#include <moreau/jet/target_field_vtk.hpp>
 #include <moreau/jet/target_sensor.hpp>

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <numeric>
 
 #include <moreau/jet.hpp>
@@ -63,6 +65,37 @@ TEST_CASE("the AWJ model on a short column: momentum balance and a Gaussian foot
   CHECK(run.flight.max_interpenetration < 1e-3);
   // Eq. 5 and its mass-conservation variant differ by exp(−h/λ̄) exactly.
   CHECK(r.force_eq5 / r.force_mass_conservation == Approx(std::exp(-p.standoff / run.sample.mean_drag_length)));
+}
+
+// h = 0: the target closes the tube. With the canon ending 5 mean diameters above the target
+// the beads escape sideways and the force stays at the momentum flux (a one-bead slit clogged:
+// F fell below 5 N within 10 µs); the plateau search starts after the first-step spike of the
+// whole column. The target field VTK series has one file per written step plus the window.
+TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series lines up", "[jet][physics]") {
+  jet::jet_parameters p;
+  p.column_height = 2.5e-3;
+  p.standoff = 0;
+  const auto run = jet::run_jet(p);
+  const auto r = jet::analyze(run);
+  const double transit = 0.18e-3 / run.exit_velocity;
+  const double first_impact = run.sensor->times().front();  // the target is touched at once
+  INFO("F " << r.profile.mean_force << " balance " << r.momentum_balance << " window " << r.profile.window_begin
+            << " .. " << r.profile.window_end << " first " << first_impact);
+  CHECK(r.momentum_balance == Approx(1.0).epsilon(0.15));
+  CHECK(r.profile.window_begin >= first_impact + 0.9 * transit);
+  CHECK(r.profile.window_end - r.profile.window_begin > 4 * transit);
+  CHECK(run.flight.unconverged_steps == 0);
+
+  const auto prefix = (std::filesystem::temp_directory_path() / "moreau_target_field").string();
+  const std::uint64_t every = 2000;
+  const auto files = jet::write_target_field_vtk(prefix, every, run, r);
+  CHECK(files == (run.sensor->step_count() + every - 1) / every + 1);
+  for (std::uint64_t k = 0; k + 1 < files; ++k) {
+    char suffix[40];
+    std::snprintf(suffix, sizeof suffix, "_target_%06llu.vtk", static_cast<unsigned long long>(k));
+    CHECK(std::filesystem::remove(prefix + suffix));
+  }
+  CHECK(std::filesystem::remove(prefix + "_target_window.vtk"));
 }
 
 // Bad jet parameters are refused with the value named.

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// PNG plots of awj_jet when gnuplot is on the PATH (Debian: gnuplot-nox): the ring pressures
+// with the Gaussian fit (the paper's Fig. 6), F(t) with the stabilized window (Fig. 5), and F
+// and rG against h and Cv with eq. 5 and the mass-conservation variant (Figs. 7–8). Each plot
+// is a gnuplot script written beside the CSV it reads, so it can be rerun or edited by hand;
+// without gnuplot the scripts are still written and the program says so once.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace awj_plots {
+
+inline bool gnuplot_available() {
+  static const bool found = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+  return found;
+}
+
+/// Writes `<dir>/<name>.gp` and, when gnuplot is present, runs it in `dir` (→ <name>.png).
+inline void render(const std::filesystem::path& dir, const std::string& name, const std::string& body) {
+  const auto script = dir / (name + ".gp");
+  {
+    std::ofstream gp(script);
+    gp << "set terminal pngcairo size 900,600 font ',11'\nset output '" << name << ".png'\nset datafile separator ','\n"
+       << "set key top right\nset grid\n" << body;
+  }
+  if (!gnuplot_available()) {
+    static bool told = false;
+    if (!told) std::fprintf(stderr, "awj_jet: gnuplot not found: wrote the .gp scripts, no PNG\n");
+    told = true;
+    return;
+  }
+  const std::string command = "cd '" + dir.string() + "' && gnuplot '" + name + ".gp'";
+  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "awj_jet: gnuplot failed on %s\n", script.c_str());
+}
+
+/// Fig. 6: ring pressure and the fit, from a rings CSV (r_mid_mm,pressure_mpa,fit_mpa,used).
+inline void ring_profile(const std::filesystem::path& dir, const std::string& rings_csv, const std::string& title) {
+  const std::string stem = std::filesystem::path(rings_csv).stem().string();
+  render(dir, stem,
+         "set title '" + title + "'\nset xlabel 'r [mm]'\nset ylabel 'pressure [MPa]'\n"
+         "plot '" + rings_csv + "' every ::1 using 1:($4 > 0 ? $2 : 1/0) with points pt 7 title 'rings (time average)', \\\n"
+         "     '' every ::1 using 1:($4 > 0 ? 1/0 : $2) with points pt 6 ps 1.5 title 'ring 0 (excluded)', \\\n"
+         "     '' every ::1 using 1:3 with lines lw 2 title 'Gaussian, F forced'\n");
+}
+
+/// Fig. 5: F(t) from a force CSV (t_s,F_N) averaged over 0.5 µs and 2 µs bins (per step it is
+/// a train of single impacts), with the window [t_a, t_b] shaded and its mean F̄ = `level`.
+inline void force_history(const std::filesystem::path& dir, const std::string& force_csv, double t_a, double t_b,
+                          double level) {
+  const std::string stem = std::filesystem::path(force_csv).stem().string();
+  char setup[256];
+  std::snprintf(setup, sizeof setup,
+                "set object 1 rect from %.9g, graph 0 to %.9g, graph 1 fc rgb '#d0e0ff' behind\nset yrange [0:%.6g]\n",
+                t_a * 1e6, t_b * 1e6, 3 * level);
+  render(dir, stem,
+         std::string(setup) +
+             "set title 'total force on the target (shaded: stabilized window)'\nset xlabel 't [us]'\n"
+             "set ylabel 'F [N]'\nplot '" + force_csv + "' every ::1 using (0.5*floor($1*2e6)+0.25):2 smooth unique "
+             "with lines lw 1 title 'F, 0.5 us mean', \\\n     '' every ::1 using (2*floor($1*5e5)+1):2 smooth unique "
+             "with lines lw 3 title 'F, 2 us mean', \\\n     '' every ::1 using ($1*1e6 >= " + std::to_string(t_a * 1e6) +
+             " && $1*1e6 <= " + std::to_string(t_b * 1e6) + " ? $1*1e6 : 1/0):(" + std::to_string(level) +
+             ") with lines lw 2 dt 2 lc rgb 'black' title 'window mean'\n");
+}
+
+/// Figs. 7–8: F and rG against h (Cv = 0) and against Cv (h = 10 mm), from study.csv.
+inline void study(const std::filesystem::path& dir) {
+  const std::string at_h = "($2 == 0 ? $1 : 1/0)", at_cv = "($1 == 10 ? $2 : 1/0)";
+  render(dir, "study_force_h",
+         "set title 'F against stand-off (Cv = 0)'\nset xlabel 'h [mm]'\nset ylabel 'F [N]'\n"
+         "plot 'study.csv' every ::1 using " + at_h + ":4:5 with yerrorbars pt 7 title 'simulated (mean, std)', \\\n"
+         "     '' every ::1 using " + at_h + ":13 with linespoints title 'eq. 5', \\\n"
+         "     '' every ::1 using " + at_h + ":14 with linespoints title 'mass conservation'\n");
+  render(dir, "study_rg_h",
+         "set title 'Gaussian radius against stand-off (Cv = 0)'\nset xlabel 'h [mm]'\nset ylabel 'r_G [mm]'\n"
+         "plot 'study.csv' every ::1 using " + at_h + ":6:7 with yerrorbars pt 7 title 'simulated (mean, std)'\n");
+  render(dir, "study_force_cv",
+         "set title 'F against abrasive ratio (h = 10 mm)'\nset xlabel 'Cv [%]'\nset ylabel 'F [N]'\n"
+         "plot 'study.csv' every ::1 using " + at_cv + ":4:5 with yerrorbars pt 7 title 'simulated (mean, std)', \\\n"
+         "     '' every ::1 using " + at_cv + ":13 with linespoints title 'eq. 5', \\\n"
+         "     '' every ::1 using " + at_cv + ":14 with linespoints title 'mass conservation'\n");
+  render(dir, "study_rg_cv",
+         "set title 'Gaussian radius against abrasive ratio (h = 10 mm)'\nset xlabel 'Cv [%]'\nset ylabel 'r_G [mm]'\n"
+         "plot 'study.csv' every ::1 using " + at_cv + ":6:7 with yerrorbars pt 7 title 'simulated (mean, std)'\n");
+}
+
+}  // namespace awj_plots
