@@ -32,6 +32,7 @@ if(PROJECT_IS_TOP_LEVEL)
   option(MOREAU_BUILD_BENCHMARKS "Build the Moreau benchmarks (use a Release build)" OFF)
   option(MOREAU_ENABLE_HDF5 "Look for HDF5 (C) for the optional FCLIB reader/writer (moreau::hdf5)" OFF)
   option(MOREAU_ENABLE_OPENMP "Build our own targets with OpenMP" OFF)
+  option(MOREAU_ENABLE_SICONOS "Build the Siconos comparison benchmark (benchmarks/siconos/; needs HDF5 too)" OFF)
   option(MOREAU_WARNINGS_AS_ERRORS "Turn warnings into errors on our own targets" ON)
 
   get_property(_moreau_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)

@@ -20,6 +20,25 @@ endif()
 
 find_package(Catch2 2 QUIET)
 
+# Siconos numerics (Debian: libsiconos-numerics-dev), for the comparison harness in
+# benchmarks/siconos/ only: `cmake --preset bench -D MOREAU_ENABLE_HDF5=ON -D MOREAU_ENABLE_SICONOS=ON`.
+# Never linked into the library, the tests or the other benchmarks.
+if(MOREAU_ENABLE_SICONOS)
+  find_path(MOREAU_SICONOS_INCLUDE_DIR siconos/numerics/NonSmoothDrivers.h)
+  find_library(MOREAU_SICONOS_LIBRARY siconos_numerics)
+  if(MOREAU_SICONOS_INCLUDE_DIR AND MOREAU_SICONOS_LIBRARY)
+    add_library(moreau_siconos INTERFACE)
+    target_include_directories(moreau_siconos SYSTEM INTERFACE ${MOREAU_SICONOS_INCLUDE_DIR}/siconos
+                               ${MOREAU_SICONOS_INCLUDE_DIR}/siconos/numerics)
+    target_link_libraries(moreau_siconos INTERFACE ${MOREAU_SICONOS_LIBRARY})
+    target_compile_definitions(moreau_siconos INTERFACE MOREAU_HAS_SICONOS)
+    message(STATUS "moreau: Siconos numerics found (${MOREAU_SICONOS_LIBRARY}): benchmarks/siconos/ enabled")
+  else()
+    message(WARNING "moreau: MOREAU_ENABLE_SICONOS=ON but Siconos numerics was not found "
+                    "(install libsiconos-numerics-dev); benchmarks/siconos/ builds as a stub that says so")
+  endif()
+endif()
+
 foreach(source ${moreau_bench_sources})
   get_filename_component(name ${source} NAME_WE)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
@@ -34,6 +53,9 @@ foreach(source ${moreau_bench_sources})
   # HDF5 (FCLIB I/O) when configured with -D MOREAU_ENABLE_HDF5=ON: the file sees MOREAU_HAS_HDF5.
   if(TARGET moreau::hdf5)
     target_link_libraries(${name} PRIVATE moreau::hdf5)
+  endif()
+  if(rel MATCHES "^siconos/" AND TARGET moreau_siconos)
+    target_link_libraries(${name} PRIVATE moreau_siconos)
   endif()
   # The shared folder beside the repository (FCLIB problems, scenes), for data-driven benchmarks.
   target_compile_definitions(${name} PRIVATE MOREAU_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -68,23 +68,22 @@ inline void force_history(const std::filesystem::path& dir, const std::string& f
 
 /// Figs. 7–8: F and rG against h (Cv = 0) and against Cv (h = 10 mm), from study.csv.
 inline void study(const std::filesystem::path& dir) {
+  const std::string margins = "set offsets graph 0.04, graph 0.04, graph 0.05, graph 0.05\n";  // end bars visible
   const std::string at_h = "($2 == 0 ? $1 : 1/0)", at_cv = "($1 == 10 ? $2 : 1/0)";
-  render(dir, "study_force_h",
-         "set title 'F against stand-off (Cv = 0)'\nset xlabel 'h [mm]'\nset ylabel 'F [N]'\n"
-         "plot 'study.csv' every ::1 using " + at_h + ":4:5 with yerrorbars pt 7 title 'simulated (mean, std)', \\\n"
-         "     '' every ::1 using " + at_h + ":13 with linespoints title 'eq. 5', \\\n"
-         "     '' every ::1 using " + at_h + ":14 with linespoints title 'mass conservation'\n");
-  render(dir, "study_rg_h",
-         "set title 'Gaussian radius against stand-off (Cv = 0)'\nset xlabel 'h [mm]'\nset ylabel 'r_G [mm]'\n"
-         "plot 'study.csv' every ::1 using " + at_h + ":6:7 with yerrorbars pt 7 title 'simulated (mean, std)'\n");
-  render(dir, "study_force_cv",
-         "set title 'F against abrasive ratio (h = 10 mm)'\nset xlabel 'Cv [%]'\nset ylabel 'F [N]'\n"
-         "plot 'study.csv' every ::1 using " + at_cv + ":4:5 with yerrorbars pt 7 title 'simulated (mean, std)', \\\n"
-         "     '' every ::1 using " + at_cv + ":13 with linespoints title 'eq. 5', \\\n"
-         "     '' every ::1 using " + at_cv + ":14 with linespoints title 'mass conservation'\n");
-  render(dir, "study_rg_cv",
-         "set title 'Gaussian radius against abrasive ratio (h = 10 mm)'\nset xlabel 'Cv [%]'\nset ylabel 'r_G [mm]'\n"
-         "plot 'study.csv' every ::1 using " + at_cv + ":6:7 with yerrorbars pt 7 title 'simulated (mean, std)'\n");
+  const auto force = [&](const std::string& x, const std::string& title, const std::string& label) {
+    return margins + "set title '" + title + "'\nset xlabel '" + label + "'\nset ylabel 'F [N]'\n" +
+           "plot 'study.csv' every ::1 using " + x + ":4:5 with yerrorbars pt 7 title 'simulated (mean, std)', \\\n" +
+           "     '' every ::1 using " + x + ":13 with linespoints title 'eq. 5', \\\n" +
+           "     '' every ::1 using " + x + ":14 with linespoints title 'mass conservation'\n";
+  };
+  const auto radius = [&](const std::string& x, const std::string& title, const std::string& label) {
+    return margins + "set title '" + title + "'\nset xlabel '" + label + "'\nset ylabel 'r_G [mm]'\n" +
+           "plot 'study.csv' every ::1 using " + x + ":6:7 with yerrorbars pt 7 title 'simulated (mean, std)'\n";
+  };
+  render(dir, "study_force_h", force(at_h, "F against stand-off (Cv = 0)", "h [mm]"));
+  render(dir, "study_rg_h", radius(at_h, "Gaussian radius against stand-off (Cv = 0)", "h [mm]"));
+  render(dir, "study_force_cv", force(at_cv, "F against abrasive ratio (h = 10 mm)", "Cv [%]"));
+  render(dir, "study_rg_cv", radius(at_cv, "Gaussian radius against abrasive ratio (h = 10 mm)", "Cv [%]"));
 }
 
 }  // namespace awj_plots

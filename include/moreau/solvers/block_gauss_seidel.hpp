@@ -191,32 +191,43 @@ struct local_scaling {
 inline void alart_curnier_newton(const Eigen::Matrix3d& w, const Eigen::Vector3d& b, double mu,
                                  const local_scaling& sc, int max_iterations, local_solve_result& result) noexcept {
   Eigen::Vector3d& r = result.reaction;
-  Eigen::Matrix3d jacobian;
+  Eigen::Matrix3d jacobian, trial_jacobian;
+  Eigen::Vector3d phi = alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, r, &jacobian);
+  double psi = phi.squaredNorm();
   for (int it = 0; it < max_iterations; ++it) {
-    const Eigen::Vector3d phi = alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, r, &jacobian);
-    const double psi = phi.squaredNorm();
     if (std::sqrt(psi) <= sc.threshold(r)) {
       result.converged = true;
       return;
     }
     ++result.iterations;
-    const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jacobian);
+    // 3×3 Newton step by the adjugate (closed form: 3× cheaper than a pivoted LU here).
     // Φ and its Jacobian are dimensionless-scaled (ρ W ~ 1): a tiny determinant is singular.
-    if (!(std::abs(lu.determinant()) > 1e-14 * std::max(1.0, jacobian.cwiseAbs().maxCoeff()))) return;
-    const Eigen::Vector3d step = lu.solve(-phi);
+    const Eigen::Vector3d c0 = jacobian.col(1).cross(jacobian.col(2));
+    const Eigen::Vector3d c1 = jacobian.col(2).cross(jacobian.col(0));
+    const Eigen::Vector3d c2 = jacobian.col(0).cross(jacobian.col(1));
+    const double det = jacobian.col(0).dot(c0);
+    if (!(std::abs(det) > 1e-14 * std::max(1.0, jacobian.cwiseAbs().maxCoeff()))) return;
+    // J⁻¹ = [c0 c1 c2]ᵀ / det, so J⁻¹(−Φ) = −(c0·Φ, c1·Φ, c2·Φ)/det.
+    const Eigen::Vector3d step = -Eigen::Vector3d(c0.dot(phi), c1.dot(phi), c2.dot(phi)) / det;
     // Armijo: along a Newton direction d(‖Φ‖²)/dα = −2‖Φ‖², so accept ‖Φ(r + α step)‖² ≤ (1 − 1e-4 α)‖Φ(r)‖².
+    // The full step is tried with its Jacobian, which the next iteration then reuses.
     double alpha = 1;
     bool accepted = false;
     for (int k = 0; k < 30 && !accepted; ++k, alpha /= 2) {
       const Eigen::Vector3d trial = r + alpha * step;
-      if (alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, trial, nullptr).squaredNorm() <= (1 - 1e-4 * alpha) * psi) {
+      const Eigen::Vector3d trial_phi = alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, trial, &trial_jacobian);
+      const double trial_psi = trial_phi.squaredNorm();
+      if (trial_psi <= (1 - 1e-4 * alpha) * psi) {
         r = trial;
+        phi = trial_phi;
+        psi = trial_psi;
+        jacobian = trial_jacobian;
         accepted = true;
       }
     }
     if (!accepted) return;
   }
-  result.converged = alart_curnier(w, b, mu, sc.rho_n, sc.rho_t, r, nullptr).norm() <= sc.threshold(r);
+  result.converged = std::sqrt(psi) <= sc.threshold(r);
 }
 
 /// De Saxcé projected fixed point from `result.reaction`, in place: one scalar
