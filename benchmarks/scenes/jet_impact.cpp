@@ -11,7 +11,7 @@
 // steps, at the end of each force window).
 // Options: --model, --v0 [m/s], --dt [s], --file, --csv <file> (t_s,F_N over 20-step windows),
 // --sweep (v0 = 600 m/s, Δt = 1, 2, 4, 8, 16 × 5.17e-9 s, both models unless --model is given),
-// --tolerance, --sweeps-per-check, --max-checks, --max-wall [s].
+// --tolerance, --sweeps-per-check, --max-checks, --max-wall [s], --skin (Verlet list, × r_max).
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -54,6 +54,10 @@ struct run_settings {
   double dt;
   double max_wall = 0;
   std::string csv;
+  // Verlet-list skin in units of r_max. The column moves as a block (no rebuild) but the
+  // splash moves ~v0Δt ≈ r_min/4 per step relative to it, so a skin of 2 r_max keeps a list
+  // for ~10 steps there: 5.3 → 3.6 s CPU at 600 m/s against 0.3 r_max (README).
+  double skin_factor = 2.0;
 };
 
 struct jet_result {
@@ -65,6 +69,7 @@ struct jet_result {
   std::string why;  // what made a run unstable or cut it
   run_totals totals{};
   std::size_t removed = 0;
+  std::uint64_t list_builds = 0;  // Verlet-list builds of the broad phase [-]
   double tube_off_time = -1;  // when the tube was switched off, −1 = never [s]
 };
 
@@ -171,6 +176,7 @@ jet_result run(World& w, wall_handle target, wall_handle tube, const scene_geome
   r.wall = clock.wall_seconds();
   r.cpu = clock.cpu_seconds();
   r.steps = w.step_count();
+  r.list_builds = w.broad_phase().builds();
   r.mean_force = mean_time > 0 ? mean_impulse / mean_time : 0.0;
   if (r.min_z < 0 && r.stable) {
     r.stable = false;
@@ -197,14 +203,14 @@ void print(const char* model, const run_settings& s, const jet_result& r, std::s
   std::fprintf(stderr,
                "# mean_over_reference=%.4f cpu_us_per_particle_step=%.4g (N = %zu at the start) mean_contacts=%.0f "
                "mean_sweeps=%.2f unconverged_steps=%llu max_solver_error=%.3g max_interpenetration=%.4g removed=%zu "
-               "detection_share=%.3f solve_share=%.3f tube_off_s=%.4g%s%s\n",
+               "detection_share=%.3f solve_share=%.3f list_builds=%llu tube_off_s=%.4g%s%s\n",
                r.reference_force > 0 ? r.mean_force / r.reference_force : 0.0,
                1e6 * r.cpu / (double(std::max<std::uint64_t>(r.steps, 1)) * double(n)), n,
                t.steps ? double(t.contact_steps) / double(t.steps) : 0.0,
                t.steps ? double(t.iterations) / double(t.steps) : 0.0,
                static_cast<unsigned long long>(t.unconverged_steps), t.max_solver_error, t.max_interpenetration,
                r.removed, phases > 0 ? t.detection_seconds / phases : 0.0, phases > 0 ? t.solve_seconds / phases : 0.0,
-               r.tube_off_time, r.why.empty() ? "" : " note: ", r.why.c_str());
+               static_cast<unsigned long long>(r.list_builds), r.tube_off_time, r.why.empty() ? "" : " note: ", r.why.c_str());
 }
 
 struct solver_settings {
@@ -229,7 +235,8 @@ void run_model(const std::string& model, const bench::sphere_file& file, const s
                           .integrator = {.theta = 0.5, .max_displacement_ratio = displacement_ratio},
                           .solver = {.tolerance = solver.tolerance,
                                      .sweeps_per_check = solver.sweeps_per_check,
-                                     .max_checks = solver.max_checks}}};
+                                     .max_checks = solver.max_checks},
+                          .broad_phase = {.skin_factor = s.skin_factor}}};
     const walls wall = build(w, file, g, s.v0);
     print("nscd", s, run(w, wall.target, wall.tube, g, s), file.spheres.size());
   } else if (model == "hertz_mindlin") {
@@ -240,7 +247,8 @@ void run_model(const std::string& model, const bench::sphere_file& file, const s
         {.gravity = {0, 0, 0},
          .contact_law = law,
          .integrator = {.above_critical = sweep ? integrators::on_critical_step::warn : integrators::on_critical_step::refuse,
-                        .max_displacement_ratio = displacement_ratio}}};
+                        .max_displacement_ratio = displacement_ratio},
+         .broad_phase = {.skin_factor = s.skin_factor}}};
     const walls wall = build(w, file, g, s.v0);
     print("hertz_mindlin", s, run(w, wall.target, wall.tube, g, s), file.spheres.size());
   } else {
@@ -253,13 +261,15 @@ void run_model(const std::string& model, const bench::sphere_file& file, const s
 int main(int argc, char** argv) try {
   const bench::options opt(argc, argv);
   opt.only({"model", "v0", "dt", "file", "csv", "sweep", "tolerance", "sweeps-per-check", "max-checks", "max-wall",
-            "threads"});
+            "threads", "skin"});
   if (opt.number("threads", 1) != 1) throw std::runtime_error("--threads: this engine steps on one thread");
   const auto file = bench::read_sphere_file(opt.text("file", (bench::scenes_folder() / "jet_column_5000.txt").string()));
   const scene_geometry g = geometry_of(file);
   const solver_settings solver{opt.number("tolerance", 1e-4), int(opt.number("sweeps-per-check", 10)),
                                int(opt.number("max-checks", 100))};
-  run_settings s{opt.number("v0", 100), opt.number("dt", 0), opt.number("max-wall", 0), opt.text("csv", "")};
+  run_settings s{opt.number("v0", 100), opt.number("dt", 0), opt.number("max-wall", 0), opt.text("csv", ""),
+                 opt.number("skin", 2.0)};
+  if (!(s.skin_factor >= 0)) throw std::runtime_error("--skin must be >= 0 (units of the largest radius)");
   if (!(s.v0 > 0)) throw std::runtime_error("--v0 must be > 0");
   if (opt.has("sweep")) {
     std::vector<std::string> models{"nscd", "hertz_mindlin"};

@@ -24,13 +24,17 @@
 
 namespace moreau::bench {
 
-/// The non-smooth default: signorini_coulomb + NLGS (QM/16, shuffled) + moreau_jean.
-struct nscd_config : defaults<double> {};
+/// The non-smooth default: signorini_coulomb + NLGS (QM/16, shuffled) + moreau_jean, with the
+/// broad phase the peers use too: a Verlet list (LIGGGHTS "neighbor skin"), skin 0.3 r_max.
+struct nscd_config : defaults<double> {
+  using broad_phase = contact::verlet_list<>;
+};
 
 /// The compliant policy set LIGGGHTS and YADE run: Hertz–Mindlin + velocity Verlet.
 struct hertz_mindlin_config : defaults<double> {
   using contact_law = contact::hertz_mindlin;
   using integrator = integrators::velocity_verlet;
+  using broad_phase = contact::verlet_list<>;
 };
 
 /// Material of both scenes (../shared/scenes/README.md).

@@ -3,7 +3,9 @@
 // sweeping Δt, θ, solver tolerance, solver (Gauss–Seidel / Jacobi) and integrator (Moreau–Jean
 // against Hertz–Mindlin + velocity Verlet where both apply). One line per run:
 //   case=… integrator=… solver=… dt=… theta=… tol=… error=… wall_s=…
-// and the same rows in work_precision.csv (written to the working directory). Cases:
+// and the same rows in work_precision.csv (written to the working directory), plus
+// work_precision.gp and, when gnuplot is on the PATH, work_precision.png: error against wall
+// time, log-log, one panel per case and one line per method (integrator, solver, θ). Cases:
 //   rolling  — a sphere launched sliding on a plane (μ = 0.2): centre position at T = 2 t*,
 //              exact x = v0 t* − μ g t*²/2 + 5/7 v0 (T − t*), t* = 2 v0/(7 μ g).
 //   pile     — one cold-start solve of a 300-bead pile settled in a smooth tube:
@@ -17,9 +19,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <moreau/jet.hpp>
@@ -32,8 +37,22 @@ double seconds_since(clock_type::time_point t0) {
 }
 
 std::ofstream csv;
+// For the plot: a method is (case, integrator, solver, θ), split by tolerance when it sweeps
+// both Δt and the tolerance (one line per tolerance then).
+struct method {
+  std::string name, integrator, solver;
+  double theta, tol;
+  bool operator<(const method& o) const {
+    return std::tie(name, integrator, solver, theta, tol) < std::tie(o.name, o.integrator, o.solver, o.theta, o.tol);
+  }
+};
+std::set<method> methods;
+std::set<std::pair<method, double>> method_dts;  // (method with tol = 0, dt)
+
 void row(const char* name, const char* integrator, const char* solver, double dt, double theta, double tol,
          double error, double wall) {
+  methods.insert({name, integrator, solver, theta, tol});
+  method_dts.insert({{name, integrator, solver, theta, 0.0}, dt});
   std::printf("case=%s integrator=%s solver=%s dt=%.3g theta=%.2f tol=%.1e error=%.3e wall_s=%.4f\n", name, integrator,
               solver, dt, theta, tol, error, wall);
   std::fflush(stdout);
@@ -187,6 +206,53 @@ void awj() {
 }
 }  // namespace
 
+// work_precision.gp: a 2×2 multiplot, one log-log panel per case (wall times below 1 µs are
+// drawn at 1 µs). Rendered when gnuplot is present.
+void write_plot() {
+  std::set<std::string> cases;
+  std::set<method> lines;
+  for (const auto& m : methods) {
+    cases.insert(m.name);
+    method key = m;
+    key.tol = 0;
+    std::size_t dts = 0;
+    for (const auto& [k, dt] : method_dts) dts += !(k < key) && !(key < k);
+    if (dts <= 1) key.tol = -1;  // one Δt: the line runs over the tolerances
+    else key.tol = m.tol;
+    lines.insert(key);
+  }
+  const auto label = [](std::string text) {  // no enhanced-text subscripts from '_'
+    for (char& c : text) if (c == '_') c = ' ';
+    return text;
+  };
+  std::ofstream gp("work_precision.gp");
+  gp << "set terminal pngcairo size 1400,1000 font ',10'\nset output 'work_precision.png'\n"
+        "set datafile separator ','\nset logscale xy\nset format xy '10^{%L}'\nset grid\nset key bottom left\n"
+        "set xlabel 'wall time [s]'\nset ylabel 'error'\nset multiplot layout 2,2\n";
+  for (const auto& c : cases) {
+    gp << "set title '" << c << "'\nplot";
+    const char* separator = " ";
+    for (const auto& m : lines) {
+      if (m.name != c) continue;
+      gp << separator << "'work_precision.csv' every ::1 using (strcol(1) eq '" << m.name << "' && strcol(2) eq '"
+         << m.integrator << "' && strcol(3) eq '" << m.solver << "' && abs($5 - " << m.theta << ") < 1e-9";
+      if (m.tol > 0) gp << " && abs($6/" << m.tol << " - 1) < 1e-6";
+      gp << " ? ($8 > 1e-6 ? $8 : 1e-6) : 1/0):7 with linespoints title '" << label(m.integrator) << ", "
+         << label(m.solver) << ", theta " << m.theta;
+      if (m.tol > 0) gp << ", tol " << m.tol;
+      gp << "'";
+      separator = ", \\\n    ";
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  gp.close();
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0 && std::system("gnuplot work_precision.gp") == 0)
+    std::printf("wrote work_precision.csv, work_precision.gp and work_precision.png\n");
+  else
+    std::printf("wrote work_precision.csv and work_precision.gp (no gnuplot: no PNG)\n");
+}
+
 int main(int argc, char** argv) {
   const std::string which = argc > 1 ? argv[1] : "all";
   csv.open("work_precision.csv");
@@ -195,5 +261,7 @@ int main(int argc, char** argv) {
   if (which == "all" || which == "bounce") bounce();
   if (which == "all" || which == "pile") pile();
   if (which == "all" || which == "awj") awj();
+  csv.close();
+  write_plot();
   return 0;
 }

@@ -6,3 +6,4 @@
 #include <moreau/contact/detection/polyhedron_contacts.hpp>
 #include <moreau/contact/detection/sphere_contacts.hpp>
 #include <moreau/contact/detection/uniform_grid.hpp>
+#include <moreau/contact/detection/verlet_list.hpp>

@@ -120,6 +120,7 @@ template <class Config> class world {
     law::validate(def_.contact_law, where);
     integrator_type::validate(def_.integrator, where);
     solver_type::validate(def_.solver, where);
+    broad_phase_ = broad_phase_type(def_.broad_phase);
     require(std::isfinite(def_.alert_distance) && def_.alert_distance >= 0.0, where,
             "alert_distance must be finite and >= 0", def_.alert_distance);
     require(std::isfinite(def_.alert_fraction) && def_.alert_fraction >= 0.0, where,
@@ -246,6 +247,8 @@ template <class Config> class world {
   [[nodiscard]] std::span<const record_type> contacts() const noexcept { return records_; }
   [[nodiscard]] std::span<const contact_info<scalar>> contact_infos() const noexcept { return info_; }
   [[nodiscard]] const step_report& last_report() const noexcept { return report_; }
+  /// The broad phase (e.g. verlet_list::builds() for how often its list was rebuilt).
+  [[nodiscard]] const broad_phase_type& broad_phase() const noexcept { return broad_phase_; }
   [[nodiscard]] const definition& parameters() const noexcept { return def_; }
   [[nodiscard]] definition& parameters() noexcept { return def_; }
   [[nodiscard]] double time() const noexcept { return time_; }

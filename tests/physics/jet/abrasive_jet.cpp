@@ -75,16 +75,25 @@ TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series
   jet::jet_parameters p;
   p.column_height = 2.5e-3;
   p.standoff = 0;
-  const auto run = jet::run_jet(p);
-  const auto r = jet::analyze(run);
-  const double transit = 0.18e-3 / run.exit_velocity;
-  const double first_impact = run.sensor->times().front();  // the target is touched at once
-  INFO("F " << r.profile.mean_force << " balance " << r.momentum_balance << " window " << r.profile.window_begin
-            << " .. " << r.profile.window_end << " first " << first_impact);
-  CHECK(r.momentum_balance == Approx(1.0).epsilon(0.15));
-  CHECK(r.profile.window_begin >= first_impact + 0.9 * transit);
-  CHECK(r.profile.window_end - r.profile.window_begin > 4 * transit);
-  CHECK(run.flight.unconverged_steps == 0);
+  // One sample at h = 0 scatters by ±15 % (the study: 42.4 ± 7.1 N over 3 seeds), so the
+  // balance is asserted on the mean of three (a clogged mouth lets F fall below 5 N in 10 µs).
+  jet::jet_run run;
+  jet::jet_result r;
+  double balance = 0;
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    p.seed = seed;
+    run = jet::run_jet(p);
+    r = jet::analyze(run);
+    const double transit = 0.18e-3 / run.exit_velocity;
+    const double first_impact = run.sensor->times().front();  // the target is touched at once
+    INFO("seed " << seed << " F " << r.profile.mean_force << " balance " << r.momentum_balance << " window "
+                 << r.profile.window_begin << " .. " << r.profile.window_end << " first " << first_impact);
+    CHECK(r.profile.window_begin >= first_impact + 0.9 * transit);
+    CHECK(r.profile.window_end - r.profile.window_begin > 4 * transit);
+    CHECK(run.flight.unconverged_steps == 0);
+    balance += r.momentum_balance / 3;
+  }
+  CHECK(balance == Approx(1.0).epsilon(0.15));
 
   const auto prefix = (std::filesystem::temp_directory_path() / "moreau_target_field").string();
   const std::uint64_t every = 2000;
