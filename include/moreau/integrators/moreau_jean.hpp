@@ -55,7 +55,7 @@ struct moreau_jean {
                                   T dt, T theta) {
     for (std::size_t i = 0; i < R.size(); ++i) {
       const vec3<T> w = (T(1) - theta) * omega[i] + theta * omega_next[i];
-      R[i] = (math::exp_map<T>(dt * w) * R[i]).normalized();
+      if (w.squaredNorm() > 0) R[i] = (math::exp_map<T>(dt * w) * R[i]).normalized();  // no spin: R stays
       omega[i] = omega_next[i];
     }
   }

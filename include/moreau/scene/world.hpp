@@ -657,7 +657,8 @@ template <class Config> class world {
       for (std::size_t i = 0; i < b.size(); ++i) b.position[i] += h * b.velocity[i];
       if constexpr (has_rotation)
         for (std::size_t i = 0; i < b.size(); ++i)
-          b.orientation[i] = (math::exp_map<scalar>(h * b.angular_velocity[i]) * b.orientation[i]).normalized();
+          if (b.angular_velocity[i].squaredNorm() > 0)  // a body at rest in rotation keeps its quaternion as is
+            b.orientation[i] = (math::exp_map<scalar>(h * b.angular_velocity[i]) * b.orientation[i]).normalized();
       w_.forces_valid_ = false;
     }
 
@@ -712,8 +713,9 @@ template <class Config> class world {
   // energy above its value when the bodies last changed; a rise means the explicit step is
   // unstable. Stops with a clear error instead of running on to NaN.
   void watch_energy(scalar dt) {
-    const double e = kinetic_energy() + potential_energy();
-    const double scale = std::max(std::abs(energy_reference_), kinetic_energy()) + 1e-300;
+    const double kinetic = kinetic_energy();
+    const double e = kinetic + potential_energy();
+    const double scale = std::max(std::abs(energy_reference_), kinetic) + 1e-300;
     if (!(e <= energy_reference_ + 1e-3 * scale))
       throw error("moreau::world::step",
                   "energy blow-up: kinetic + potential energy grew from " + detail::to_text(energy_reference_) +
