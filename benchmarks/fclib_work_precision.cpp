@@ -20,33 +20,12 @@
 #include <moreau/io/fclib.hpp>
 #include <moreau/solvers/block_gauss_seidel.hpp>
 
-namespace {
-
-std::vector<std::filesystem::path> inputs(int argc, char** argv) {
-  std::vector<std::filesystem::path> args;
-  for (int k = 1; k < argc; ++k) args.emplace_back(argv[k]);
-#if defined(MOREAU_SHARED_DIR)
-  if (args.empty()) args.emplace_back(std::filesystem::path(MOREAU_SHARED_DIR) / "fclib");
-#endif
-  std::vector<std::filesystem::path> files;
-  for (const auto& a : args) {
-    if (std::filesystem::is_directory(a)) {
-      for (const auto& entry : std::filesystem::directory_iterator(a))
-        if (entry.path().extension() == ".hdf5") files.push_back(entry.path());
-    } else {
-      files.push_back(a);
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-}  // namespace
+#include "common/fclib_inputs.hpp"
 
 int main(int argc, char** argv) {
   using solver_type = moreau::solvers::block_gauss_seidel<moreau::solvers::criteria::natural_map,
                                                           moreau::solvers::order::fixed>;
-  const std::vector<std::filesystem::path> files = inputs(argc, argv);
+  const std::vector<std::filesystem::path> files = moreau::bench::fclib_inputs(argc, argv);
   if (files.empty()) {
     std::printf("fclib_work_precision: no .hdf5 files given or found\n");
     return 1;

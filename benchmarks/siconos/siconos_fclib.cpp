@@ -37,6 +37,8 @@
 #include <moreau/io/fclib.hpp>
 #include <moreau/solvers/block_gauss_seidel.hpp>
 
+#include "../common/fclib_inputs.hpp"
+
 #include <FrictionContactProblem.h>
 #include <Friction_cst.h>
 #include <NonSmoothDrivers.h>
@@ -46,25 +48,6 @@
 #include <fc3d_compute_error.h>
 
 namespace {
-
-std::vector<std::filesystem::path> inputs(int argc, char** argv) {
-  std::vector<std::filesystem::path> args;
-  for (int k = 1; k < argc; ++k) args.emplace_back(argv[k]);
-#if defined(MOREAU_SHARED_DIR)
-  if (args.empty()) args.emplace_back(std::filesystem::path(MOREAU_SHARED_DIR) / "fclib");
-#endif
-  std::vector<std::filesystem::path> files;
-  for (const auto& a : args) {
-    if (std::filesystem::is_directory(a)) {
-      for (const auto& entry : std::filesystem::directory_iterator(a))
-        if (entry.path().extension() == ".hdf5") files.push_back(entry.path());
-    } else {
-      files.push_back(a);
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 // Our local problem as a Siconos FrictionContactProblem with W in sparse-block storage (3×3
 // blocks, the storage Siconos' own FCLIB reader builds and its Gauss–Seidel solvers expect).
@@ -195,7 +178,7 @@ outcome run_siconos(const siconos_problem& problem, const siconos_solver& s, dou
 int main(int argc, char** argv) {
   using ours = moreau::solvers::block_gauss_seidel<moreau::solvers::criteria::natural_map,
                                                    moreau::solvers::order::fixed>;
-  const std::vector<std::filesystem::path> files = inputs(argc, argv);
+  const std::vector<std::filesystem::path> files = moreau::bench::fclib_inputs(argc, argv);
   if (files.empty()) {
     std::printf("siconos_fclib: no .hdf5 files given or found\n");
     return 1;
