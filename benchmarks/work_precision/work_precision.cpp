@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <tuple>
@@ -47,12 +48,12 @@ struct method {
   }
 };
 std::set<method> methods;
-std::set<std::pair<method, double>> method_dts;  // (method with tol = 0, dt)
+std::map<method, std::set<double>> steps_of;  // Δt values per method with tol = 0
 
 void row(const char* name, const char* integrator, const char* solver, double dt, double theta, double tol,
          double error, double wall) {
   methods.insert({name, integrator, solver, theta, tol});
-  method_dts.insert({{name, integrator, solver, theta, 0.0}, dt});
+  steps_of[{name, integrator, solver, theta, 0.0}].insert(dt);
   std::printf("case=%s integrator=%s solver=%s dt=%.3g theta=%.2f tol=%.1e error=%.3e wall_s=%.4f\n", name, integrator,
               solver, dt, theta, tol, error, wall);
   std::fflush(stdout);
@@ -215,10 +216,8 @@ void write_plot() {
     cases.insert(m.name);
     method key = m;
     key.tol = 0;
-    std::size_t dts = 0;
-    for (const auto& [k, dt] : method_dts) dts += !(k < key) && !(key < k);
-    if (dts <= 1) key.tol = -1;  // one Δt: the line runs over the tolerances
-    else key.tol = m.tol;
+    // One Δt: the line runs over the tolerances; several: one line per tolerance.
+    key.tol = steps_of[key].size() <= 1 ? -1 : m.tol;
     lines.insert(key);
   }
   const auto label = [](std::string text) {  // no enhanced-text subscripts from '_'
