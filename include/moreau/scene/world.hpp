@@ -40,6 +40,7 @@
 #include <moreau/report/step_report.hpp>
 #include <moreau/scene/concepts.hpp>
 #include <moreau/scene/defaults.hpp>
+#include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/local_problem.hpp>
 
 namespace moreau {
@@ -454,7 +455,7 @@ template <class Config> class world {
     detect(predicted_, alert);
     if constexpr (solver_type::order::is_shuffled) {
       split_mix64 rng(def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (step_count_ + 1)));
-      moreau::shuffle(detected_.begin(), detected_.size(), rng);
+      shuffle_contacts_(detected_, bodies_.size(), [](const detected_contact& d) { return d.a; }, rng);
     }
     index_previous();
     report_ = {};
@@ -824,6 +825,10 @@ template <class Config> class world {
   std::vector<vec3<scalar>> predicted_;
   std::vector<scalar> radii_;
   std::vector<detected_contact> detected_;
+  struct shuffle_tag {};
+  MOREAU_NO_UNIQUE_ADDRESS present_if<solver_type::order::is_shuffled, solvers::order::tiled_shuffle<detected_contact>,
+                                      shuffle_tag>
+      shuffle_contacts_;
   std::vector<record_type> records_;
   std::vector<contact_info<scalar>> info_;
   std::vector<impulse_type> free_local_;

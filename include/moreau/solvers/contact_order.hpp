@@ -4,6 +4,13 @@
 // drawn from the solver's seed and the step index, so runs are reproducible.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <moreau/core/random.hpp>
+
 namespace moreau::solvers::order {
 
 /// Contacts in detection order (grid order): deterministic, cache friendly.
@@ -11,9 +18,58 @@ struct fixed {
   static constexpr bool is_shuffled = false;
 };
 
-/// A fresh Fisher–Yates permutation every step, from the solver's seed.
+/// A fresh random permutation every step, from the solver's seed (tiled_shuffle below).
 struct shuffled {
   static constexpr bool is_shuffled = true;
+};
+
+/// Number of contacts in one tile of a shuffled order. A problem of at most this many
+/// contacts gets one Fisher–Yates permutation of the detection order.
+inline constexpr std::size_t shuffle_tile = 4096;
+
+/// The random order of a shuffled sweep, local in memory. A plain permutation of 1e5 contacts
+/// sends every contact to two random bodies: on a 2.4 MB velocity array that is a cache miss
+/// each, and a sweep of 3.4e5 contacts measured 56 ns per contact against 30 ns in body order.
+/// Body order alone serializes the sweep instead (consecutive contacts share body a, so each
+/// waits for the previous velocity update: 31 ns at 1e5 contacts against 38 shuffled). So the
+/// contacts are sorted by body (counting sort, O(n + N)), cut into tiles of `shuffle_tile`
+/// (a tile's records and bodies fit in L2), and both the order of the tiles and the order
+/// within each tile are drawn at random: 26 ns at 1e5 contacts and 30 ns at 3.4e5
+/// (benchmarks/README.md). Every contact still meets a random set of neighbours before and
+/// after it, which is what the scramble is for.
+template <class Item> class tiled_shuffle {
+ public:
+  /// Permutes `items`; `body(item)` is its body slot, below `body_count`.
+  template <class BodyOf>
+  void operator()(std::vector<Item>& items, std::size_t body_count, BodyOf&& body, split_mix64& rng) {
+    const std::size_t n = items.size();
+    if (n <= shuffle_tile) {
+      moreau::shuffle(items.begin(), n, rng);
+      return;
+    }
+    start_.assign(body_count + 1, 0);
+    for (const Item& c : items) ++start_[body(c) + 1];
+    for (std::size_t i = 1; i <= body_count; ++i) start_[i] += start_[i - 1];
+    sorted_.resize(n);
+    for (const Item& c : items) sorted_[start_[body(c)]++] = c;
+
+    const std::size_t tiles = (n + shuffle_tile - 1) / shuffle_tile;
+    tile_order_.resize(tiles);
+    for (std::size_t t = 0; t < tiles; ++t) tile_order_[t] = t;
+    moreau::shuffle(tile_order_.begin(), tiles, rng);
+    auto out = items.begin();
+    for (const std::size_t t : tile_order_) {
+      const std::size_t first = t * shuffle_tile, size = std::min(shuffle_tile, n - first);
+      const auto tile = std::copy_n(sorted_.begin() + std::ptrdiff_t(first), size, out);
+      moreau::shuffle(out, size, rng);
+      out = tile;
+    }
+  }
+
+ private:
+  std::vector<std::size_t> start_;
+  std::vector<Item> sorted_;
+  std::vector<std::size_t> tile_order_;
 };
 
 }  // namespace moreau::solvers::order
