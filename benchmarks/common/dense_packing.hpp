@@ -71,8 +71,4 @@ void settle_quenched(World& w, int steps, double dt, EachStep&& each_step) {
   }
 }
 
-template <class World> void settle_quenched(World& w, int steps, double dt) {
-  settle_quenched(w, steps, dt, [](const step_report&) {});
-}
-
 }  // namespace moreau::bench

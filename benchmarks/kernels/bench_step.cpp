@@ -2,7 +2,8 @@
 // Full-step cost on the dense packings of bench_nlgs at rest: brought to rest by 200 quenched
 // steps (common/dense_packing.hpp), then timed over 20 more steps that each start from rest
 // (the quench between them is not timed). Reports ns per body per step and the share of
-// detection and solve, with the solver at QM/16 1e-4, a check every 10 sweeps, warm start.
+// detection and solve, with the solver at QM/16 1e-4, a check every 10 sweeps, warm start;
+// ns_per_body_sweep is the solve time without its checks, per sweep and body.
 // Started from rest rather than left free, because a freed geometric deposit creeps for
 // thousands of steps, and the sweeps it needs then measure the creep, not the engine.
 // Both beds of common/dense_packing.hpp: the tall one (depth ∝ N^(1/3), so the sweeps per step
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
       moreau::bench::fill_deposit(w, n, r, bed);
       // Relaxing needs no converged solve: at most 200 sweeps a step while settling.
       w.parameters().solver.max_checks = 20;
-      moreau::bench::settle_quenched(w, settle_steps, dt);
+      moreau::bench::settle_quenched(w, settle_steps, dt, [](const moreau::step_report&) {});
       w.parameters().solver.max_checks = 100;
       moreau::run_totals t;
       moreau::bench::settle_quenched(w, steps, dt, [&](const moreau::step_report& s) { t.add(s); });
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
                   moreau::bench::bed_name(bed), w.body_count(), w.last_report().contacts,
                   total * 1e9 / (double(steps) * double(w.body_count())), t.detection_seconds / total,
                   t.solve_seconds / total, double(t.iterations) / steps,
-                  t.solve_seconds * 1e9 / (double(t.iterations) * double(w.body_count())));
+                  (t.solve_seconds - t.check_seconds) * 1e9 / (double(t.iterations) * double(w.body_count())));
       std::fflush(stdout);
     }
   }
