@@ -51,6 +51,8 @@ std::size_t fill_deposit(World& w, std::size_t count, double r, bed_shape shape 
     w.add_body({radii[i]}, {.position = deposit.centres[i], .material = m});
     ++placed;
   }
+  // The deposit fills the bed at random spots of the floor; number the bodies in space.
+  w.sort_bodies_spatially();
   return placed;
 }
 

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Struct-of-arrays storage of the bodies of one shape type. Arrays that the kinematics policy
 // does not need (orientation, angular velocity, inverse inertia) are empty absent<> members.
-// Removal keeps the arrays dense by compaction and returns the old→new slot map, so that the
-// world can renumber the contacts it keeps for warm start (DESIGN.md §4).
+// Removal keeps the arrays dense by compaction, and a reordering permutes them; both return
+// the old→new slot map, so that the world can renumber the contacts it keeps for warm start
+// (DESIGN.md §4).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include <moreau/core/absent.hpp>
@@ -93,6 +95,30 @@ template <Shape S, Kinematics K> struct body_store {
     }
     resize(w);
     return n - w;
+  }
+
+  /// Reorders the bodies: new slot k holds the body of old slot order[k], `order` a
+  /// permutation of 0..N−1. Writes old slot → new slot into `new_slot`; O(N).
+  void permute(std::span<const std::uint32_t> order, std::vector<std::uint32_t>& new_slot) {
+    const std::size_t n = size();
+    new_slot.assign(n, removed_slot);
+    for (std::size_t k = 0; k < n; ++k) new_slot[order[k]] = static_cast<std::uint32_t>(k);
+    auto gather = [&](auto& array) {
+      auto reordered = array;
+      for (std::size_t k = 0; k < n; ++k) reordered[k] = array[order[k]];
+      array.swap(reordered);
+    };
+    gather(shape);
+    gather(position);
+    gather(velocity);
+    gather(inverse_mass);
+    gather(material);
+    gather(id);
+    if constexpr (has_rotation) {
+      gather(orientation);
+      gather(angular_velocity);
+      gather(inverse_inertia);
+    }
   }
 
  private:

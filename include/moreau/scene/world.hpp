@@ -22,6 +22,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <moreau/boundaries/cylinder.hpp>
@@ -34,6 +35,7 @@
 #include <moreau/contact/laws/material_table.hpp>
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
+#include <moreau/core/morton.hpp>
 #include <moreau/core/random.hpp>
 #include <moreau/integrators/explicit_integrators.hpp>
 #include <moreau/particles/body_store.hpp>
@@ -198,24 +200,38 @@ template <class Config> class world {
   template <class Keep> std::size_t remove_bodies_if_not(Keep&& keep) {
     const std::size_t removed = bodies_.compact(keep, new_slot_);
     if (removed == 0) return 0;
-    bodies_changed();
-    std::size_t w = 0;
-    for (std::size_t k = 0; k < previous_.size(); ++k) {
-      previous_contact p = previous_[k];
-      const std::uint32_t a = new_slot_[p.a];
-      if (a == removed_slot) continue;
-      if (!(p.partner & wall_bit)) {
-        const std::uint32_t b = new_slot_[p.partner];
-        if (b == removed_slot) continue;
-        p.partner = b;
-      }
-      p.a = a;
-      previous_[w++] = p;
-    }
-    previous_.resize(w);
-    records_.clear();
-    info_.clear();
+    renumber_contacts();
     return removed;
+  }
+
+  /// Renumbers the body slots along a Z-order (Morton) curve of cells one largest diameter
+  /// wide, so that bodies near in space sit near in memory. Ids, states and the contacts'
+  /// warm start are kept; slots change as after remove_bodies_if_not. Bodies added in an
+  /// order unrelated to space (a deposit fills a wide bed at random spots) otherwise make
+  /// detection and every sweep jump through memory: on a settled layer of 1e5 spheres the
+  /// step cost fell from 4.51 to 3.81 µs per body (benchmarks/README.md). O(N log N); call
+  /// it after filling a large scene, or every few thousand steps of a flowing one.
+  void sort_bodies_spatially() {
+    const std::size_t n = bodies_.size();
+    if (n < 2) return;
+    vec3<scalar> low = bodies_.position[0];
+    scalar r_max = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      low = low.cwiseMin(bodies_.position[i]);
+      r_max = std::max(r_max, bodies_.shape[i].radius);
+    }
+    const double inv_cell = 1.0 / double(2 * r_max);
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const vec3<scalar> d = bodies_.position[i] - low;
+      keyed[i] = {math::morton_key(double(d.x()) * inv_cell, double(d.y()) * inv_cell, double(d.z()) * inv_cell),
+                  static_cast<std::uint32_t>(i)};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::uint32_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;
+    bodies_.permute(order, new_slot_);
+    renumber_contacts();
   }
 
   /// Tell the world that body states were edited through bodies(): explicit integrators then
@@ -509,6 +525,42 @@ template <class Config> class world {
         if (cylinder_enabled_[w])
           if (auto g = contact::collide_sphere_wall(x[i], radii_[i], cylinders_[w], alert))
             detected_.push_back({i, wall_bit | cylinder_bit | w, *g});
+    }
+  }
+
+  // After new_slot_ changed the slots (removal or reordering): the remembered contacts follow
+  // their bodies, those of removed bodies are dropped, this step's records are stale.
+  void renumber_contacts() {
+    bodies_changed();
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < previous_.size(); ++k) {
+      previous_contact p = previous_[k];
+      const std::uint32_t a = new_slot_[p.a];
+      if (a == removed_slot) continue;
+      p.a = a;
+      if (!(p.partner & wall_bit)) {
+        const std::uint32_t b = new_slot_[p.partner];
+        if (b == removed_slot) continue;
+        p.partner = b;
+        if (b < a) seen_from_partner(p);  // detection lists a pair as (i, j), i < j
+      }
+      previous_[w++] = p;
+    }
+    previous_.resize(w);
+    records_.clear();
+    info_.clear();
+  }
+
+  // The memory of a pair contact seen from its other body. The normal and the first tangent
+  // reverse and s = n × t stays, so the impulse (p_n, p_t, p_s) on a becomes (p_n, p_t, −p_s)
+  // on b; a compliant spring history reverses.
+  static void seen_from_partner(previous_contact& p) noexcept {
+    std::swap(p.a, p.partner);
+    if constexpr (is_compliant) {
+      p.memory.tangential_history = -p.memory.tangential_history;
+    } else if constexpr (record_type::has_tangent) {
+      p.memory.impulse[2] = -p.memory.impulse[2];
+      p.memory.t = -p.memory.t;
     }
   }
 

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <map>
+#include <utility>
+
 #include <moreau/moreau.hpp>
 
 using namespace moreau;
@@ -66,4 +70,65 @@ TEST_CASE("runs are reproducible from the solver seed", "[scene][determinism]") 
   };
   const auto a = run(1), b = run(1);
   CHECK(a == b);
+}
+
+// Sorting the slots along a Morton curve keeps every body's state and the warm start of its
+// contacts, also for pairs whose slots change order (their memory is then seen from the
+// other body: (p_n, p_t, −p_s) with t reversed). A frictional arch of three spheres, the top
+// one on two bottom ones that only floor friction and rolling resistance at the top keep
+// apart, carries tangential impulses on every contact: after the sort the first step is
+// still converged at 1e-10 in one sweep, with the same impulses.
+TEST_CASE("sorting the bodies in space keeps states and warm start", "[scene][warm_start]") {
+  world<fixed_order> w{{.contact_law = {.friction = 0.9},
+                        .solver = {.tolerance = 1e-10, .sweeps_per_check = 1, .max_checks = 100000}}};
+  const auto m = w.add_material({.density = 1000});
+  w.add(boundaries::plane<double>{}, m);
+  const double r = 0.01, half_span = 1.25 * r;  // bottom spheres 0.5 r apart
+  const double top_z = r + std::sqrt(4 * r * r - half_span * half_span);
+  // The arch stands in a vertical plane at 35° to x, so that the tangential impulses have
+  // components along both tangents of the frame.
+  const vec3<double> along = half_span * vec3<double>(std::cos(0.61), std::sin(0.61), 0);
+  const auto right = w.add_body({r}, {.position = along + vec3<double>(0, 0, r), .material = m});
+  const auto top = w.add_body({r}, {.position = {0, 0, top_z}, .material = m});
+  const auto left = w.add_body({r}, {.position = -along + vec3<double>(0, 0, r), .material = m});
+  const double dt = 1e-4;
+  int settled = 0;
+  for (int k = 0; k < 5000 && settled < 5; ++k) settled = w.step(dt).solver.iterations == 1 ? settled + 1 : 0;
+  REQUIRE(settled == 5);
+  REQUIRE(w.contacts().size() == 4);
+
+  // World impulse on the body of smaller id, per pair of ids (a wall: the wall's key).
+  const auto impulses = [&] {
+    std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> out;
+    for (std::size_t k = 0; k < w.contacts().size(); ++k) {
+      const auto& info = w.contact_infos()[k];
+      const vec3<double> p = world<fixed_order>::world_impulse(w.contacts()[k]);
+      const std::uint64_t ia = w.bodies().id[info.a];
+      const bool wall = (info.partner & world<fixed_order>::wall_bit) != 0;
+      const std::uint64_t ib = wall ? ~std::uint64_t(info.partner) : w.bodies().id[info.partner];
+      if (ia < ib) out[{ia, ib}] = p; else out[{ib, ia}] = -p;
+    }
+    return out;
+  };
+  const auto before = impulses();
+  for (const auto& [pair, p] : before) CHECK(p.norm() > 0);
+  for (const auto& c : w.contacts()) CHECK(std::min(std::abs(c.impulse[1]), std::abs(c.impulse[2])) > 1e-3 * c.impulse[0]);
+  std::map<std::uint64_t, vec3<double>> position;
+  for (std::size_t i = 0; i < 3; ++i) position[w.bodies().id[i]] = w.bodies().position[i];
+
+  w.sort_bodies_spatially();
+  // Cells of 2r from the lowest corner: left and top in cell 0 (they keep their relative
+  // order), right in cell (1, 0, 0). Right moves from slot 0 to slot 2, so the right–top pair,
+  // listed as (right, top) before, is (top, right) now and its memory is flipped.
+  CHECK(w.bodies().id[0] == top);
+  CHECK(w.bodies().id[1] == left);
+  CHECK(w.bodies().id[2] == right);
+  for (std::size_t i = 0; i < 3; ++i) CHECK(w.bodies().position[i] == position[w.bodies().id[i]]);
+
+  const auto& rep = w.step(dt);
+  CHECK(rep.contacts == 4);
+  CHECK(rep.solver.iterations == 1);
+  const auto after = impulses();
+  REQUIRE(after.size() == before.size());
+  for (const auto& [pair, p] : before) CHECK((after.at(pair) - p).norm() < 1e-9 * p.norm());
 }
