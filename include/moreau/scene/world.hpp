@@ -79,8 +79,8 @@ template <class Config> class world {
   using scalar = typename Config::scalar;
   using shape_type = shapes::sphere<scalar>;
   static_assert(std::is_same_v<typename Config::shapes, shape_set<shape_type>>,
-                "moreau::world: this version supports shape_set<shapes::sphere<T>> only; convex polyhedra arrive "
-                "with issue #5");
+                "moreau::world: a shape set holds shapes::sphere<T> (this world), or shapes::convex_polyhedron<T> "
+                "with or without spheres (scene/polyhedral_world.hpp)");
   using kinematics = typename Config::kinematics;
   using law = typename Config::contact_law;
   using solver_type = typename Config::solver;
@@ -907,3 +907,7 @@ template <class Config> class world {
 };
 
 }  // namespace moreau
+
+// Shape sets with convex polyhedra: the partial specialization world<Config> of
+// polyhedral_world.hpp, visible wherever world is.
+#include <moreau/scene/polyhedral_world.hpp>

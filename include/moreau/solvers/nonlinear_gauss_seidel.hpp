@@ -12,6 +12,11 @@
 //
 // A check costs about one sweep, so with k = 50 it is ~2 % of the solver time (reported).
 // Warm start comes from the caller: p_α enters with the previous step's impulse.
+//
+// The same sweep runs on a rigid_contact_problem (polyhedra, general W_αα): there the local
+// solve is the exact closed form for records flagged isotropic and solve_one_contact (general
+// 3×3 W_αα, Alart–Curnier Newton with an exact fallback) for the others, and the checks measure
+// the LMGC90 norms with the full W_αα.
 #pragma once
 
 #include <chrono>
@@ -22,8 +27,10 @@
 #include <type_traits>
 
 #include <moreau/contact/contact_problem.hpp>
+#include <moreau/contact/rigid_contact_problem.hpp>
 #include <moreau/core/cone.hpp>
 #include <moreau/core/error.hpp>
+#include <moreau/solvers/block_gauss_seidel.hpp>
 #include <moreau/solvers/concepts.hpp>
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/convergence.hpp>
@@ -44,6 +51,8 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     /// Also check after the first sweep: a warm start that is already converged (a plug in
     /// flight, a pile at rest) then costs 1 sweep + 1 check instead of k sweeps + 1 check.
     bool check_after_first_sweep = true;
+    /// Local solver for contacts whose W_αα is not diagonal-isotropic (polyhedra) [-]
+    local_solve_settings local{};
   };
 
   static void validate(const parameters& p, std::string_view where) {
@@ -51,6 +60,8 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     require(p.sweeps_per_check >= 1, where, "solver sweeps_per_check must be >= 1", p.sweeps_per_check);
     require(p.max_checks >= 1, where, "solver max_checks must be >= 1", p.max_checks);
     require(p.relaxation > 0.0 && p.relaxation < 2.0, where, "solver relaxation must lie in (0, 2)", p.relaxation);
+    require_positive(p.local.tolerance, where, "local solver tolerance");
+    require(p.local.max_iterations >= 1, where, "local solver max_iterations must be >= 1", p.local.max_iterations);
   }
 
   template <class Record>
@@ -121,6 +132,81 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     // LMGC90's norms are relative to the reactions themselves; when the velocity change the
     // reactions make, QuadWR, is below 1e-10 of the RMS free velocity (a plug in free flight,
     // a released sample) they only measure round-off, and the problem is solved as it stands.
+    const double q_rms2 = sum_q / double(problem.size());
+    sums.finish(m, sums.sum_wrwr / double(std::max<std::size_t>(sums.loaded, 1)) <= 1e-20 * q_rms2);
+    const double norm_scale = std::sqrt(std::max({sum_q, sum_r, sum_u}));
+    m.natural_map_error =
+        norm_scale > std::numeric_limits<double>::epsilon() ? std::sqrt(sum_f) / norm_scale : std::sqrt(sum_f);
+    return m;
+  }
+
+  /// The sweep on a problem with general W_αα (rigid_contact_problem.hpp), same stopping rule.
+  template <std::floating_point T>
+  solve_report solve(const contact::rigid_contact_problem<T>& problem, const parameters& params) const {
+    solve_report report;
+    if (problem.size() == 0) return report;
+    const T omega = T(params.relaxation);
+    for (int block = 0; block < params.max_checks; ++block) {
+      const int sweeps = block == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;
+      for (int sweep = 0; sweep < sweeps; ++sweep) {
+        for (auto& c : problem.contacts) {
+          vec3<T> p = rigid_local_solution(c, problem.local_velocity(c), params.local);
+          if (omega != T(1)) p = omega * p + (T(1) - omega) * c.impulse;
+          const vec3<T> dp = p - c.impulse;
+          c.impulse = p;
+          problem.apply_impulse(c, dp);
+        }
+      }
+      report.iterations += sweeps;
+      const auto t0 = std::chrono::steady_clock::now();
+      report.measures = measure(problem, params.local);
+      report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++report.checks;
+      report.error = Criterion::error(report.measures);
+      report.converged = Criterion::converged(report.measures, params.tolerance);
+      if (report.converged) break;
+    }
+    return report;
+  }
+
+  /// The local solution of one general contact with the others frozen: b = u + bias e_N − W p,
+  /// closed form when isotropic, else solve_one_contact from the current impulse.
+  template <std::floating_point T>
+  [[nodiscard]] static vec3<T> rigid_local_solution(const contact::rigid_contact_record<T>& c, const vec3<T>& u,
+                                                    const local_solve_settings& settings) noexcept {
+    vec3<T> b = u - c.delassus * c.impulse;
+    b[0] += c.bias;
+    if (c.isotropic)
+      return detail::exact_isotropic_solution(1 / double(c.delassus(0, 0)), 1 / double(c.delassus(1, 1)),
+                                              b.template cast<double>(), double(c.friction))
+          .template cast<T>();
+    return solve_one_contact(c.delassus.template cast<double>(), b.template cast<double>(), double(c.friction),
+                             c.impulse.template cast<double>(), settings)
+        .reaction.template cast<T>();
+  }
+
+  /// LMGC90 norms with the full W_αα and the natural map, at the current impulses.
+  template <std::floating_point T>
+  static convergence_measures measure(const contact::rigid_contact_problem<T>& problem,
+                                      const local_solve_settings& settings) {
+    lmgc90_norm_sums sums;
+    double sum_f = 0, sum_q = 0, sum_r = 0, sum_u = 0;
+    for (std::size_t k = 0; k < problem.size(); ++k) {
+      const auto& c = problem.contacts[k];
+      const vec3<T> u = problem.local_velocity(c);
+      const vec3<T> r0 = c.impulse;
+      const vec3<T> r1 = rigid_local_solution(c, u, settings);
+      sums.add(r0, r1, vec3<T>(c.delassus * r0), vec3<T>(c.delassus * r1));
+      vec3<T> u_full = u;
+      u_full[0] += c.bias;
+      vec3<T> shifted = r0 - u_full;
+      shifted[0] -= c.friction * std::sqrt(u_full[1] * u_full[1] + u_full[2] * u_full[2]);
+      sum_f += double((r0 - math::project_onto_cone(shifted, c.friction)).squaredNorm());
+      sum_q += double(problem.free_velocity[k].squaredNorm());
+      sum_r += double(r0.squaredNorm());
+      sum_u += double(u_full.squaredNorm());
+    }
+    convergence_measures m;
     const double q_rms2 = sum_q / double(problem.size());
     sums.finish(m, sums.sum_wrwr / double(std::max<std::size_t>(sums.loaded, 1)) <= 1e-20 * q_rms2);
     const double norm_scale = std::sqrt(std::max({sum_q, sum_r, sum_u}));
