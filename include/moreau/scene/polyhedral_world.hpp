@@ -5,20 +5,22 @@
 // partial specialization whenever Config::shapes contains shapes::convex_polyhedron<scalar>.
 //
 // One step, as data flowing:
-//   validate state + step guard → q_m = q + (1−θ)Δt v, R_m = exp((1−θ)Δt ω) R
+//   validate state + step guard → x_m = x + (1−θ)Δt v, R_m = torque-free rotation over (1−θ)Δt
 //   → grid over the bounding spheres at q_m → narrow phase per pair of shape types present
 //     (manifolds of ≤ 4 points, polyhedron_contacts.hpp) → match last step's points (warm start)
 //   → v_free = D(v) + Δt g, ω_free = J_m⁻¹ L (the world angular momentum L = J ω is what a free
 //     body keeps) → records (rigid_contact_problem.hpp) → NLGS with the general local solve
-//   → x = x_m + θΔt v_{i+1};  rotation: L⁺ = L + ΔL (the contact torque impulses), then the
-//     torque-free implicit midpoint step of integrators/free_rotation.hpp over Δt from (R, L⁺).
+//   → x = x_m + θΔt v_{i+1};  rotation: L⁺ = L + ΔL (the contact torque impulses, applied at
+//     R_m), then the torque-free rotation over θΔt from (R_m, L⁺).
 //
 // Design notes
-// - Rotation. A free body keeps L exactly and ½ Π·I⁻¹Π to the fixed-point tolerance (the
-//   midpoint rule on Euler's equations; tennis-racket test in tests/physics/rigid). Contacts
-//   enter as a kick ΔL at the start of the drift: the orientation then advances with the
-//   post-contact angular velocity over the whole step, first order in the orientation during
-//   an impact (the translation keeps the θ-method); at rest ω = 0 and nothing rotates.
+// - Rotation. The torque-free parts are the implicit midpoint rule on Euler's equations with a
+//   Cayley update of R (integrators/free_rotation.hpp): a free body keeps L exactly and
+//   ½ Π·I⁻¹Π to the fixed-point tolerance (tennis-racket test in tests/physics/rigid). Contacts
+//   kick L at R_m, the configuration where they were detected, so a contact point moves as the
+//   θ-method moves the centre: (1−θ)Δt with the old velocities, θΔt with the new ones. (A kick
+//   at the start of the step, then one rotation over Δt, lets a body pivoting on an edge sink
+//   through it: the centre drops by (1−θ)Δt v while the rotation that keeps the edge up lags.)
 // - Warm start. A contact is keyed by (body a, partner) and its point in a's body frame: the
 //   manifold is rebuilt each step, so a point inherits the impulse and tangent of last step's
 //   point of the same pair nearest to it in a's frame, within 0.3 of a's inscribed radius (a
@@ -443,22 +445,31 @@ class world<Config> {
     report_.update_seconds = seconds_since(t_update);
   }
 
-  // x_m = x + (1−θ)Δt v, R_m = exp((1−θ)Δt ω) R; J_m⁻¹ = R_m I⁻¹ R_mᵀ (wall slot: 0).
+  // x_m = x + (1−θ)Δt v; (R_m, L): the torque-free rotation over (1−θ)Δt from (R, L = J ω),
+  // which keeps L; J_m⁻¹ = R_m I⁻¹ R_mᵀ (wall slot: 0).
   void predict(scalar dt, scalar theta) {
     const std::size_t n = bodies_.size();
     const scalar h = (1 - theta) * dt;
     predicted_.resize(n);
     predicted_orientation_.resize(n);
     inverse_inertia_.resize(n + 1);
+    momentum_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       predicted_[i] = bodies_.position[i] + h * bodies_.velocity[i];
-      const vec3<scalar> phi = h * bodies_.angular_velocity[i];
-      predicted_orientation_[i] = phi.squaredNorm() > 0 ? quat<scalar>((math::exp_map(phi) * bodies_.orientation[i]).normalized())
-                                                        : bodies_.orientation[i];
+      momentum_[i] = angular_momentum(i);
+      predicted_orientation_[i] = free_rotation(bodies_.orientation[i], momentum_[i], bodies_.principal_inertia[i], h);
       const mat3<scalar> r = predicted_orientation_[i].toRotationMatrix();
       inverse_inertia_[i] = r * bodies_.principal_inertia[i].cwiseInverse().asDiagonal() * r.transpose();
     }
     inverse_inertia_[n].setZero();
+  }
+
+  // Orientation after a torque-free rotation over h from R with world angular momentum L.
+  static quat<scalar> free_rotation(const quat<scalar>& r, const vec3<scalar>& momentum, const vec3<scalar>& inertia,
+                                    scalar h) {
+    integrators::rigid_rotation_state<scalar> s{r, r.conjugate() * momentum};
+    if (h > 0 && s.body_momentum.squaredNorm() > 0) integrators::rotate_rigid_body(s, inertia, h);
+    return s.orientation;
   }
 
   [[nodiscard]] contact::rigid_pose<scalar> pose(std::uint32_t i) const noexcept {
@@ -565,7 +576,6 @@ class world<Config> {
     const std::size_t n = bodies_.size();
     velocity_.resize(n + 1);
     spin_.resize(n + 1);
-    momentum_.resize(n);
     const vec3<scalar> dv = dt * def_.gravity;
     for (std::size_t i = 0; i < n; ++i) {
       if constexpr (drag_type::enabled) {
@@ -578,7 +588,6 @@ class world<Config> {
       } else {
         velocity_[i] = bodies_.velocity[i] + dv;
       }
-      momentum_[i] = angular_momentum(i);
       spin_[i] = inverse_inertia_[i] * momentum_[i];
     }
     velocity_[n].setZero();
@@ -651,21 +660,19 @@ class world<Config> {
     report_.mean_interpenetration = records_.empty() ? 0.0 : sum_ratio / double(records_.size());
   }
 
-  // x ← x_m + θΔt v_{i+1}; L⁺ = L + J_m (ω_acc − ω_free), then the torque-free midpoint step.
+  // x ← x_m + θΔt v_{i+1}. Rotation: the contact impulses kick L at R_m, L⁺ = L + J_m(ω − ω_free)
+  // = J_m ω, then the torque-free rotation over θΔt from (R_m, L⁺); ω_{i+1} = R I⁻¹ Rᵀ L⁺.
   void update(scalar dt, scalar theta) {
     const std::size_t n = bodies_.size();
     for (std::size_t i = 0; i < n; ++i) {
       bodies_.position[i] = predicted_[i] + theta * dt * velocity_[i];
       bodies_.velocity[i] = velocity_[i];
-      const vec3<scalar> free_spin = inverse_inertia_[i] * momentum_[i];
       const quat<scalar>& qm = predicted_orientation_[i];
       const vec3<scalar>& inertia = bodies_.principal_inertia[i];
-      const vec3<scalar> kick = qm * vec3<scalar>(inertia.cwiseProduct(qm.conjugate() * (spin_[i] - free_spin)));
-      integrators::rigid_rotation_state<scalar> s{bodies_.orientation[i],
-                                                  bodies_.orientation[i].conjugate() * (momentum_[i] + kick)};
-      if (s.body_momentum.squaredNorm() > 0) integrators::rotate_rigid_body(s, inertia, dt);
-      bodies_.orientation[i] = s.orientation;
-      bodies_.angular_velocity[i] = s.orientation * vec3<scalar>(s.body_momentum.cwiseQuotient(inertia));
+      const vec3<scalar> momentum = qm * vec3<scalar>(inertia.cwiseProduct(qm.conjugate() * spin_[i]));
+      const quat<scalar> q = free_rotation(qm, momentum, inertia, theta * dt);
+      bodies_.orientation[i] = q;
+      bodies_.angular_velocity[i] = q * vec3<scalar>((q.conjugate() * momentum).cwiseQuotient(inertia));
     }
   }
 
