@@ -4,14 +4,24 @@
 // and 50 vertices, on random poses at touching distance (found by bisection along a random direction) ± 2 % of
 // the equivalent diameter d = 1 mm, alert 1 % of d.
 // One line per size:  vertices=… pairs_per_second=… contact_fraction=… mean_points=…
+//
+// Then a pile: N random grains (20 vertices, d = 1 mm, ρ = 4100 kg/m³, μ = 0.4) dropped from
+// a loose lattice into a box 12 d wide (planes), settled by Moreau–Jean at Δt = 1e-4 s
+// (QM/16 1.666e-4); the last 100 steps are timed. One line:
+//   pile bodies=… contacts=… ns_per_body_step=… ns_per_contact_sweep=… sweeps_per_step=…
+//   detection_share=… max_interpenetration=… ke_over_mgd=…
+// Arguments: [vertices] for one pair size only; `pile [N] [steps]` for the pile only (1000, 3000).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
 
+#include <string_view>
+
 #include <moreau/contact/detection/polyhedron_contacts.hpp>
 #include <moreau/core/random.hpp>
+#include <moreau/moreau.hpp>
 #include <moreau/shapes/convex_polyhedron.hpp>
 
 namespace {
@@ -25,9 +35,64 @@ vec3<double> random_unit(moreau::split_mix64& rng) {
   return {rho * std::cos(phi), rho * std::sin(phi), z};
 }
 
+struct pile_config : moreau::defaults<double> {
+  using shapes = moreau::shape_set<moreau::shapes::convex_polyhedron<double>>;
+};
+
+void pile(std::size_t n, int steps) {
+  constexpr double d = 1e-3, dt = 1e-4;
+  constexpr int timed = 100;
+  moreau::world<pile_config> w{{.contact_law = {.friction = 0.4}}};
+  const auto m = w.add_material({.density = 4100});
+  const double half = 6 * d;
+  w.add(moreau::boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, m);
+  w.add(moreau::boundaries::plane<double>{.point = {-half, 0, 0}, .normal = {1, 0, 0}}, m);
+  w.add(moreau::boundaries::plane<double>{.point = {half, 0, 0}, .normal = {-1, 0, 0}}, m);
+  w.add(moreau::boundaries::plane<double>{.point = {0, -half, 0}, .normal = {0, 1, 0}}, m);
+  w.add(moreau::boundaries::plane<double>{.point = {0, half, 0}, .normal = {0, -1, 0}}, m);
+  moreau::split_mix64 rng(7);
+  std::vector<moreau::shapes::convex_polyhedron<double>> grains;
+  double reach = 0;  // the lattice spacing keeps bounding spheres apart and off the walls
+  for (std::size_t i = 0; i < n; ++i) {
+    grains.push_back(moreau::shapes::random_grain<double>(
+        {.vertex_count = 20, .aspect_middle = 0.8, .aspect_short = 0.6, .equivalent_diameter = d}, 5000 + i));
+    reach = std::max(reach, grains.back().bounding_radius());
+  }
+  const double spacing = 2.05 * reach;
+  const int per_side = int(2 * half / spacing);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ix = int(i) % per_side, iy = int(i) / per_side % per_side, iz = int(i) / (per_side * per_side);
+    w.add_body(grains[i], {.position = {-half + spacing * (ix + 0.5), -half + spacing * (iy + 0.5), spacing * (iz + 0.5)},
+                           .orientation = quat<double>(Eigen::AngleAxis<double>(3.14159 * rng.uniform(), random_unit(rng))),
+                           .material = m});
+  }
+  double mass = 0;
+  for (const double im : w.bodies().inverse_mass) mass += 1 / im;
+  double seconds = 0, detection = 0, solve_sweeps = 0, contact_sweeps = 0, contacts = 0, sweeps = 0, penetration = 0;
+  for (int k = 0; k < steps; ++k) {
+    const auto& r = w.step(dt);
+    if (k < steps - timed) continue;
+    seconds += r.total_seconds();
+    detection += r.detection_seconds;
+    solve_sweeps += r.solve_seconds - r.solver.check_seconds;
+    contact_sweeps += double(r.contacts) * r.solver.iterations;
+    contacts += double(r.contacts) / timed;
+    sweeps += double(r.solver.iterations) / timed;
+    penetration = std::max(penetration, r.max_interpenetration);
+  }
+  std::printf("pile bodies=%zu contacts=%.0f ns_per_body_step=%.0f ns_per_contact_sweep=%.1f sweeps_per_step=%.1f "
+              "detection_share=%.2f max_interpenetration=%.2e ke_over_mgd=%.2e\n",
+              n, contacts, 1e9 * seconds / (double(n) * timed), 1e9 * solve_sweeps / contact_sweeps, sweeps,
+              detection / seconds, penetration, w.kinetic_energy() / (mass * 9.81 * d));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "pile") {
+    pile(argc > 2 ? std::size_t(std::atol(argv[2])) : 1000, argc > 3 ? std::atoi(argv[3]) : 3000);
+    return 0;
+  }
   std::vector<int> sizes{8, 20, 50};
   if (argc > 1) sizes = {std::atoi(argv[1])};
   using pose = moreau::contact::rigid_pose<double>;
@@ -85,4 +150,5 @@ int main(int argc, char** argv) {
                 contacts ? double(points) / double(contacts) : 0.0);
     std::fflush(stdout);
   }
+  if (argc == 1) pile(1000, 3000);
 }

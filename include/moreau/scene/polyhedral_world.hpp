@@ -7,7 +7,7 @@
 // One step, as data flowing:
 //   validate state + step guard → x_m = x + (1−θ)Δt v, R_m = torque-free rotation over (1−θ)Δt
 //   → grid over the bounding spheres at q_m → narrow phase per pair of shape types present
-//     (manifolds of ≤ 4 points, polyhedron_contacts.hpp) → match last step's points (warm start)
+//     (manifolds of ≤ 8 points, polyhedron_contacts.hpp) → match last step's points (warm start)
 //   → v_free = D(v) + Δt g, ω_free = J_m⁻¹ L (the world angular momentum L = J ω is what a free
 //     body keeps) → records (rigid_contact_problem.hpp) → NLGS with the general local solve
 //   → x = x_m + θΔt v_{i+1};  rotation: L⁺ = L + ΔL (the contact torque impulses, applied at

@@ -48,10 +48,12 @@ TEST_CASE("cube resting flat on a plane gives 4 points at gap 0", "[contact][pol
     CHECK(m->points[i].position.z() == 0.0);
     CHECK(std::abs(std::abs(m->points[i].position.x() - 0.3) - 0.5) == 0.0);
   }
-  // a large alert reaching every vertex still keeps only 4, the 4 deepest-spanning corners
+  // a large alert reaching every vertex keeps all 8 (they fit the manifold): 4 at gap 0, 4 at 1
   const auto all = contact::collide_polyhedron_plane(c, pose{{0, 0, 0.5}, quat<double>::Identity()}, floor, 10.0);
-  REQUIRE(all->point_count == 4);
-  for (int i = 0; i < 4; ++i) CHECK(all->points[i].gap == 0.0);
+  REQUIRE(all->point_count == 8);
+  int touching = 0;
+  for (int i = 0; i < 8; ++i) touching += all->points[i].gap == 0.0;
+  CHECK(touching == 4);
   CHECK_FALSE(contact::collide_polyhedron_plane(c, pose{{0, 0, 0.6}, quat<double>::Identity()}, floor, 0.05));
 }
 
@@ -75,7 +77,7 @@ TEST_CASE("cube tilted on an edge gives 2 points", "[contact][polyhedron]") {
 }
 
 // Face–face stacks: a cube on a bigger box gives its 4 bottom corners; a cube turned 45° on a
-// cube clips to an octagon, reduced to 4 points spanning it.
+// cube clips to an octagon, all 8 corners kept.
 TEST_CASE("stacked polyhedra give a persistent 4-point face manifold", "[contact][polyhedron]") {
   const poly c = shapes::cube(1.0), slab = shapes::box(4.0, 4.0, 1.0);
   const pose top{{0.2, 0.1, 1.0}, quat<double>::Identity()}, bottom{{0, 0, 0}, quat<double>::Identity()};
@@ -93,8 +95,8 @@ TEST_CASE("stacked polyhedra give a persistent 4-point face manifold", "[contact
   const pose turned{{0, 0, 1.0 - 1e-4}, quat<double>(Eigen::AngleAxis<double>(math::pi<double> / 4, vec3<double>::UnitZ()))};
   const auto oct = contact::collide_polyhedra(c, turned, c, bottom, 1e-3);
   REQUIRE(oct);
-  CHECK(oct->point_count == 4);
-  for (int i = 0; i < 4; ++i) CHECK(oct->points[i].gap == Approx(-1e-4).margin(1e-12));
+  CHECK(oct->point_count == 8);
+  for (int i = 0; i < 8; ++i) CHECK(oct->points[i].gap == Approx(-1e-4).margin(1e-12));
 }
 
 // Polyhedron–plane on random poses: the manifold's least gap is the least signed distance of
@@ -115,7 +117,7 @@ TEST_CASE("polyhedron-plane gap agrees with the vertex scan on random poses", "[
     CHECK(min_gap(*m) == Approx(lowest).margin(1e-14));
     CHECK((m->normal - wall.normal).norm() < 1e-15);
     CHECK(m->point_count >= 1);
-    CHECK(m->point_count <= 4);
+    CHECK(m->point_count <= contact::manifold_capacity);
     for (int i = 0; i < m->point_count; ++i) {
       CHECK(m->points[i].gap <= 0.05);
       const vec3<double> on_a = m->points[i].position + m->points[i].gap / 2 * m->normal;
@@ -171,7 +173,7 @@ TEST_CASE("polyhedron-polyhedron gap sign, normal and surfaces on random poses",
     CHECK((ab->normal + ba->normal).norm() < 1e-6);
     CHECK(std::abs(min_gap(*ba) - gap) < 1e-6);
     CHECK(ab->point_count >= 1);
-    CHECK(ab->point_count <= 4);
+    CHECK(ab->point_count <= contact::manifold_capacity);
     for (int i = 0; i < ab->point_count; ++i) {
       const auto& pt = ab->points[i];
       CHECK(std::isfinite(pt.gap));

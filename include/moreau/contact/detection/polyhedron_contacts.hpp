@@ -28,9 +28,15 @@
 //   reported by a single point (edge–edge, or no incident point over the reference face) gives
 //   the lower-bound gap at the midpoint of the two features, not an exact closest-point pair:
 //   conservative for the Signorini prediction (the contact activates slightly early).
-// - Reduction to ≤ 4 points (all pairs): keep the deepest point, then the one farthest from it,
-//   then the one spanning the largest triangle with both, then the one adding the most area to
-//   that triangle. This keeps the contact polygon's extent, which is what resists rocking.
+// - Up to 8 points (all pairs): every candidate is kept while there are at most 8 (a box face
+//   gives its 4 corners, a triangle 3, a clipped triangle–triangle overlap up to 6). Beyond 8:
+//   the deepest point, the one farthest from it, the one spanning the largest triangle with
+//   both, the one adding the most area to that triangle (the polygon's extent, which resists
+//   rocking), then the deepest of the rest. Why not 4, as game engines do: they push overlaps
+//   out at position level, Moreau–Jean does not (the gap enters as max(0, g/Δt), MODEL.md §4.3),
+//   so a corner left out of the manifold sinks for good when the body rocks towards it; a
+//   20-vertex grain on the floor, 5–6 vertices within the alert distance, sank 7.6 µm in 2
+//   steps with 4 points (bench_polyhedra pile).
 #pragma once
 
 #include <algorithm>
@@ -56,18 +62,21 @@ template <std::floating_point T> struct rigid_pose {
 
 // 32 bytes for double
 template <std::floating_point T> struct manifold_point {
-  vec3<T> position;  ///< world point halfway across the gap [m]
-  T gap;             ///< surface separation along the manifold normal, < 0 overlapping [m]
+  vec3<T> position = vec3<T>::Zero();  ///< world point halfway across the gap [m]
+  T gap = T(0);                        ///< surface separation along the manifold normal, < 0 overlapping [m]
 };
 
-// 160 bytes for double
+/// Most points one manifold holds.
+inline constexpr int manifold_capacity = 8;
+
+// 288 bytes for double
 template <std::floating_point T> struct contact_manifold {
-  vec3<T> normal;                            ///< unit, from b to a, shared by all points [-]
-  std::array<manifold_point<T>, 4> points;   ///< the first point_count are valid
-  int point_count = 0;                       ///< 1 (vertex, edge–edge), 2 (edge–face) … 4 (face–face) [-]
+  vec3<T> normal;                                            ///< unit, from b to a, shared by all points [-]
+  std::array<manifold_point<T>, manifold_capacity> points;   ///< the first point_count are valid
+  int point_count = 0;  ///< 1 (vertex, edge–edge), 2 (edge–face), 3 … 8 (face–face, vertices near a wall) [-]
 };
 static_assert(sizeof(manifold_point<double>) == 32);
-static_assert(sizeof(contact_manifold<double>) == 160);
+static_assert(sizeof(contact_manifold<double>) == 288);
 
 namespace detail {
 
@@ -84,18 +93,12 @@ template <std::floating_point T> polyhedron_scratch<T>& scratch() {
   return s;
 }
 
-// Keep ≤ 4 of the candidates: i0 deepest; i1 farthest from i0; i2 maximising the triangle
-// area |((p−p0)×(p−p1))·n|; i3 maximising the area it adds outside the triangle. Ties go to
-// the lowest index, so the choice is deterministic.
+// The 4 spanning points of reduce_to_manifold (fewer when the candidates are collinear or
+// coincide); their indices into c go to `kept`.
 template <std::floating_point T>
-void reduce_to_manifold(const std::vector<manifold_point<T>>& c, const vec3<T>& n, contact_manifold<T>& out) {
-  out.normal = n;
+void reduce_to_spanning_four(const std::vector<manifold_point<T>>& c, const vec3<T>& n, contact_manifold<T>& out,
+                             std::array<int, manifold_capacity>& kept) {
   const int count = int(c.size());
-  if (count <= 4) {
-    for (int i = 0; i < count; ++i) out.points[i] = c[i];
-    out.point_count = count;
-    return;
-  }
   int i0 = 0;
   for (int i = 1; i < count; ++i)
     if (c[i].gap < c[i0].gap) i0 = i;
@@ -107,9 +110,11 @@ void reduce_to_manifold(const std::vector<manifold_point<T>>& c, const vec3<T>& 
     if (d > best) best = d, i1 = i;
   }
   out.points[0] = c[i0];
+  kept[0] = i0;
   out.point_count = 1;
   if (i1 < 0) return;
   out.points[1] = c[i1];
+  kept[1] = i1;
   out.point_count = 2;
   const vec3<T> p0 = c[i0].position, p1 = c[i1].position;
   int i2 = -1;
@@ -121,6 +126,7 @@ void reduce_to_manifold(const std::vector<manifold_point<T>>& c, const vec3<T>& 
   }
   if (i2 < 0) return;
   out.points[2] = c[i2];
+  kept[2] = i2;
   out.point_count = 3;
   const std::array<vec3<T>, 3> tri{p0, p1, c[i2].position};
   int i3 = -1;
@@ -135,7 +141,51 @@ void reduce_to_manifold(const std::vector<manifold_point<T>>& c, const vec3<T>& 
   }
   if (i3 < 0) return;
   out.points[3] = c[i3];
+  kept[3] = i3;
   out.point_count = 4;
+}
+
+// Keep ≤ 8 of the candidates: all if they fit; else i0 deepest; i1 farthest from i0; i2
+// maximising the triangle area |((p−p0)×(p−p1))·n|; i3 maximising the area it adds outside the
+// triangle; then the deepest of the others. Ties go to the lowest index: deterministic.
+// Candidates closer than `merge` to a kept one are dropped first (the deeper stays): face
+// clipping yields a corner and its clip point a rounding error apart when two faces coincide.
+template <std::floating_point T>
+void reduce_to_manifold(std::vector<manifold_point<T>>& c, const vec3<T>& n, contact_manifold<T>& out,
+                        T merge = T(0)) {
+  out.normal = n;
+  if (merge > T(0)) {
+    std::size_t kept_count = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      bool duplicate = false;
+      for (std::size_t j = 0; j < kept_count && !duplicate; ++j) {
+        if ((c[j].position - c[i].position).squaredNorm() > merge * merge) continue;
+        duplicate = true;
+        if (c[i].gap < c[j].gap) c[j] = c[i];
+      }
+      if (!duplicate) c[kept_count++] = c[i];
+    }
+    c.resize(kept_count);
+  }
+  const int count = int(c.size());
+  if (count <= manifold_capacity) {
+    for (int i = 0; i < count; ++i) out.points[std::size_t(i)] = c[std::size_t(i)];
+    out.point_count = count;
+    return;
+  }
+  std::array<int, manifold_capacity> kept{};
+  reduce_to_spanning_four(c, n, out, kept);
+  // fill up with the deepest of the rest (the points most likely to close within the step)
+  while (out.point_count < manifold_capacity) {
+    int next = -1;
+    for (int i = 0; i < count; ++i) {
+      if (std::find(kept.begin(), kept.begin() + out.point_count, i) != kept.begin() + out.point_count) continue;
+      if (next < 0 || c[std::size_t(i)].gap < c[std::size_t(next)].gap) next = i;
+    }
+    if (next < 0) break;
+    kept[std::size_t(out.point_count)] = next;
+    out.points[std::size_t(out.point_count++)] = c[std::size_t(next)];
+  }
 }
 
 // Closest points of segments p1q1 and p2q2 (Ericson, "Real-Time Collision Detection", §5.1.9).
@@ -161,7 +211,7 @@ void closest_points_of_segments(const vec3<T>& p1, const vec3<T>& q1, const vec3
 }  // namespace detail
 
 /// Polyhedron a against a plane wall (b): every vertex with signed distance ≤ alert is a
-/// candidate (gap = its distance), reduced to ≤ 4 points; normal = the wall's unit normal.
+/// candidate (gap = its distance), reduced to ≤ 8 points; normal = the wall's unit normal.
 template <std::floating_point T>
 [[nodiscard]] std::optional<contact_manifold<T>> collide_polyhedron_plane(const shapes::convex_polyhedron<T>& a,
                                                                           const rigid_pose<T>& pose_a,
@@ -430,12 +480,27 @@ template <std::floating_point T>
   const T face_bias = T(1e-8) * reach, edge_bias = T(1e-4) * reach;
   const T sep_face = std::max(sep_a, sep_b);
   contact_manifold<T> m{};
+  // The edge–edge point, when an edge axis wins.
+  bool edge_point = false;
+  vec3<T> pa, pb;
   if (edge_a >= 0 && (sep_e > sep_face + edge_bias || (sep_e > T(0) && sep_face <= T(0)))) {
     const auto& ea = a.edges()[edge_a];
     const auto& eb = b.edges()[edge_b];
-    vec3<T> pa, pb;
     detail::closest_points_of_segments(w.vertices_a[ea.first], w.vertices_a[ea.second], w.vertices_b[eb.first],
                                        w.vertices_b[eb.second], pa, pb);
+    edge_point = true;
+  }
+  const bool reference_is_a = sep_a + face_bias >= sep_b;
+  const vec3<T> n_face = reference_is_a ? vec3<T>(-w.normals_a[face_a]) : w.normals_b[face_b];
+  // A separated pair whose best edge axis lies within 10° of its best face normal is two faces
+  // nearly parallel, one edge slightly nearer: the single edge point would leave the faces'
+  // corners out of the problem, and they sink through when the pair rocks (NSCD does not push
+  // overlaps out; bench_polyhedra pile: 1e-5 m in a few steps). Such a pair gets the face
+  // manifold: its clipped points where the incident edges cross the reference face's edges sit
+  // at the edge pair, their gaps measured along the face normal (≥ sep_e by 1 − cos 10° at most,
+  // 1.5 % of a gap that is then small). Crossing edges keep their one point and own normal.
+  const bool near_parallel = edge_point && sep_e > T(0) && sep_face <= alert && (-axis_e).dot(n_face) > T(0.985);
+  if (edge_point && !near_parallel) {
     m.normal = -axis_e;
     m.points[0] = {vec3<T>((pa + pb) / 2), sep_e};
     m.point_count = 1;
@@ -445,7 +510,6 @@ template <std::floating_point T>
   // Face manifold. Reference face (normal n_r, offset d_r) on body R; incident face: the face of
   // the other body I most anti-parallel to n_r. Clip the incident polygon by the side planes
   // (e × n_r)·x ≤ (e × n_r)·x_e of the reference edges e, keep points with g = n_r·x − d_r ≤ alert.
-  const bool reference_is_a = sep_a + face_bias >= sep_b;
   const auto& ref_poly = reference_is_a ? a : b;
   const auto& inc_poly = reference_is_a ? b : a;
   const auto& ref_verts = reference_is_a ? w.vertices_a : w.vertices_b;
@@ -469,15 +533,36 @@ template <std::floating_point T>
     const vec3<T>& p0 = ref_verts[loop[k]];
     const vec3<T> side = (ref_verts[loop[(k + 1) % loop.size()]] - p0).cross(n_r);
     const T off = side.dot(p0);
+    // A vertex within `on` of a side plane is on it: coinciding faces (a cube on a cube) would
+    // otherwise clip at rounding-level crossings and add points anywhere along the edges.
+    const T on = std::numeric_limits<T>::epsilon() * T(64) * side.norm() * reach;
     next.clear();
     for (std::size_t i = 0; i < polygon.size(); ++i) {
       const vec3<T>& p = polygon[i];
       const vec3<T>& q = polygon[(i + 1) % polygon.size()];
       const T dp = side.dot(p) - off, dq = side.dot(q) - off;
-      if (dp <= T(0)) next.push_back(p);
-      if ((dp < T(0) && dq > T(0)) || (dp > T(0) && dq < T(0))) next.push_back(p + (q - p) * (dp / (dp - dq)));
+      if (dp <= on) next.push_back(p);
+      if ((dp < -on && dq > on) || (dp > on && dq < -on)) next.push_back(p + (q - p) * (dp / (dp - dq)));
     }
     std::swap(polygon, next);
+  }
+  // Nearly equal faces (a cube on a cube, slightly turned) clip to their corners plus crossings
+  // along nearly coincident edges: drop vertices within 1e-4 reach of the chord of their
+  // neighbours, which add nothing to the contact polygon.
+  const T straight = T(1e-4) * reach;
+  for (bool dropped = true; dropped && polygon.size() > 3;) {
+    dropped = false;
+    for (std::size_t i = 0; i < polygon.size() && polygon.size() > 3; ++i) {
+      const vec3<T>& prev = polygon[(i + polygon.size() - 1) % polygon.size()];
+      const vec3<T>& following = polygon[(i + 1) % polygon.size()];
+      const vec3<T> chord = following - prev;
+      const T length2 = chord.squaredNorm();
+      const vec3<T> off_chord = (polygon[i] - prev) - (length2 > T(0) ? (polygon[i] - prev).dot(chord) / length2 : T(0)) * chord;
+      if (off_chord.squaredNorm() <= straight * straight) {
+        polygon.erase(polygon.begin() + std::ptrdiff_t(i));
+        dropped = true;
+      }
+    }
   }
   auto& c = w.candidates;
   c.clear();
@@ -485,7 +570,13 @@ template <std::floating_point T>
     const T g = n_r.dot(p) - d_r;
     if (g <= alert) c.push_back({vec3<T>(p - g / 2 * n_r), g});
   }
-  const vec3<T> n = reference_is_a ? vec3<T>(-n_r) : n_r;
+  const vec3<T> n = n_face;
+  if (c.empty() && near_parallel) {  // nothing over the reference face: the edge point after all
+    m.normal = -axis_e;
+    m.points[0] = {vec3<T>((pa + pb) / 2), sep_e};
+    m.point_count = 1;
+    return m;
+  }
   if (c.empty()) {
     // Nothing of the incident face lies over the reference face within the alert (a separated
     // pair seen along a face axis): report the supporting point of I at the SAT separation.
@@ -497,7 +588,7 @@ template <std::floating_point T>
     m.point_count = 1;
     return m;
   }
-  detail::reduce_to_manifold(c, n, m);
+  detail::reduce_to_manifold(c, n, m, T(1e-4) * reach);
   return m;
 }
 
