@@ -6,11 +6,12 @@
 // One line per size:  vertices=… pairs_per_second=… contact_fraction=… mean_points=…
 //
 // Then a pile: N random grains (20 vertices, d = 1 mm, ρ = 4100 kg/m³, μ = 0.4) dropped from
-// a loose lattice into a box 12 d wide (planes), settled by Moreau–Jean at Δt = 1e-4 s
+// a loose lattice into a box 20 d wide (planes), settled by Moreau–Jean at Δt = 5e-5 s
 // (QM/16 1.666e-4); the last 100 steps are timed. One line:
 //   pile bodies=… contacts=… ns_per_body_step=… ns_per_contact_sweep=… sweeps_per_step=…
 //   detection_share=… max_interpenetration=… ke_over_mgd=…
-// Arguments: [vertices] for one pair size only; `pile [N] [steps]` for the pile only (1000, 3000).
+// Arguments: [vertices] for one pair size only; `pile [N] [steps] [dt]` for the pile only
+// (1000, 1500, 5e-5). max_interpenetration is over the timed steps, relative to the inscribed radius.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,12 +40,12 @@ struct pile_config : moreau::defaults<double> {
   using shapes = moreau::shape_set<moreau::shapes::convex_polyhedron<double>>;
 };
 
-void pile(std::size_t n, int steps) {
-  constexpr double d = 1e-3, dt = 1e-4;
+void pile(std::size_t n, int steps, double dt) {
+  constexpr double d = 1e-3;
   constexpr int timed = 100;
   moreau::world<pile_config> w{{.contact_law = {.friction = 0.4}}};
   const auto m = w.add_material({.density = 4100});
-  const double half = 6 * d;
+  const double half = 10 * d;
   w.add(moreau::boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, m);
   w.add(moreau::boundaries::plane<double>{.point = {-half, 0, 0}, .normal = {1, 0, 0}}, m);
   w.add(moreau::boundaries::plane<double>{.point = {half, 0, 0}, .normal = {-1, 0, 0}}, m);
@@ -80,9 +81,9 @@ void pile(std::size_t n, int steps) {
     sweeps += double(r.solver.iterations) / timed;
     penetration = std::max(penetration, r.max_interpenetration);
   }
-  std::printf("pile bodies=%zu contacts=%.0f ns_per_body_step=%.0f ns_per_contact_sweep=%.1f sweeps_per_step=%.1f "
+  std::printf("pile bodies=%zu dt=%g contacts=%.0f ns_per_body_step=%.0f ns_per_contact_sweep=%.1f sweeps_per_step=%.1f "
               "detection_share=%.2f max_interpenetration=%.2e ke_over_mgd=%.2e\n",
-              n, contacts, 1e9 * seconds / (double(n) * timed), 1e9 * solve_sweeps / contact_sweeps, sweeps,
+              n, dt, contacts, 1e9 * seconds / (double(n) * timed), 1e9 * solve_sweeps / contact_sweeps, sweeps,
               detection / seconds, penetration, w.kinetic_energy() / (mass * 9.81 * d));
 }
 
@@ -90,7 +91,8 @@ void pile(std::size_t n, int steps) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "pile") {
-    pile(argc > 2 ? std::size_t(std::atol(argv[2])) : 1000, argc > 3 ? std::atoi(argv[3]) : 3000);
+    pile(argc > 2 ? std::size_t(std::atol(argv[2])) : 1000, argc > 3 ? std::atoi(argv[3]) : 1500,
+         argc > 4 ? std::atof(argv[4]) : 5e-5);
     return 0;
   }
   std::vector<int> sizes{8, 20, 50};
@@ -150,5 +152,5 @@ int main(int argc, char** argv) {
                 contacts ? double(points) / double(contacts) : 0.0);
     std::fflush(stdout);
   }
-  if (argc == 1) pile(1000, 3000);
+  if (argc == 1) pile(1000, 1500, 5e-5);
 }

@@ -7,5 +7,6 @@
 #include <moreau/jet/deposit.hpp>
 #include <moreau/jet/granulometry.hpp>
 #include <moreau/jet/phases.hpp>
+#include <moreau/jet/polyhedral_jet.hpp>
 #include <moreau/jet/target_field_vtk.hpp>
 #include <moreau/jet/target_sensor.hpp>

@@ -23,6 +23,7 @@ namespace moreau::contact {
 
 // 264 bytes for double
 template <std::floating_point T> struct rigid_contact_record {
+  static constexpr bool has_tangent = true;  ///< always (n, t, s); μ = 0 for a frictionless law
   std::uint32_t a;         ///< body slot of a
   std::uint32_t b;         ///< body slot of b; the static sentinel slot for a wall
   mat3<T> frame;           ///< columns n (from b to a), t, s = n × t [-]

@@ -189,6 +189,164 @@ class jet_sinks {
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+/// The walls of a jet world, in the order run_jet adds them.
+struct jet_walls {
+  wall_handle canon_settling, canon_flight, floor, target;
+};
+
+/// The materials of a jet world before the phases: beads settle at the water density.
+struct jet_materials {
+  std::uint32_t settling, abrasive, steel;
+};
+
+// Step 1: bead radii drawn from the granulometry until their volume fills φ = 0.6 of the
+// intended column (or bead_count of them).
+inline std::vector<double> draw_radii(const jet_parameters& p, double canon_area, std::uint64_t seed) {
+  const uniform_by_number sizes{p.bead_diameter_min, p.bead_diameter_max};
+  sizes.validate();
+  std::vector<double> radii;
+  split_mix64 rng(seed);
+  const double target_volume = 0.6 * canon_area * p.column_height;
+  double volume = 0;
+  while (p.bead_count > 0 ? radii.size() < p.bead_count : volume < target_volume) {
+    const double r = sizes.sample(rng) / 2;
+    radii.push_back(r);
+    volume += 4.0 / 3.0 * math::pi<double> * r * r * r;
+  }
+  return radii;
+}
+
+// The runtime numbers of a jet world: gravity, μ, θ, the settling solver, air drag below z = 0.
+template <class World>
+typename World::definition jet_world_definition(const jet_parameters& p, std::uint64_t seed_solver) {
+  return {.gravity = {0, 0, -9.81},
+          .contact_law = {.friction = p.abrasive_friction},
+          .integrator = {.theta = p.theta},
+          .solver = {.tolerance = p.tolerance, .sweeps_per_check = 10, .max_checks = 500, .seed = seed_solver},
+          .drag = {.air_density = p.air_density, .drag_coefficient = p.drag_coefficient,
+                   .region = {.point = {0, 0, 0}, .normal = {0, 0, -1}}}};
+}
+
+template <class World> jet_materials add_jet_materials(World& w, const jet_parameters& p) {
+  jet_materials m;
+  m.settling = w.add_material({.density = p.water_density});
+  m.abrasive = w.add_material({.density = p.abrasive_density});
+  m.steel = w.add_material({.density = 7800});
+  return m;
+}
+
+// The canon (a settling and a flight part), the temporary floor and the target.
+template <class World>
+jet_walls add_jet_walls(World& w, const jet_parameters& p, double deposit_height, std::uint32_t steel) {
+  const double R = p.canon_diameter / 2;
+  const double canon_length = std::max(5e-3, 1.5 * deposit_height);
+  jet_walls walls;
+  // The canon while the sample settles on the floor: down to the floor.
+  walls.canon_settling = w.add(
+      boundaries::cylinder<double>{.origin = {0, 0, 0}, .axis = {0, 0, 1}, .radius = R, .length = canon_length}, steel);
+  // The canon in flight ends a clearance c = max(d_max, 5 d̄ − h) above the exit plane.
+  // For h ≥ 5 d̄ − d_max (0.66 mm by default) c = d_max: the beads of the layer touching the
+  // target are out of the tube and escape sideways, and since beads leave at v0 the 0.24 mm cut
+  // off does not matter. At h = 0 the target closes the tube: a slit of one or two bead
+  // diameters between tube end and target clogs like a silo orifice (beads arch over it; F fell
+  // below 5 N within 10 µs), so the slit is widened to 5 mean diameters, an orifice size at
+  // which granular discharge rarely jams (Zuriguel et al., PRE 71, 2005), and the jet spreads.
+  const double mean_diameter = 0.5 * (p.bead_diameter_min + p.bead_diameter_max);
+  const double clearance = std::max(p.bead_diameter_max, 5 * mean_diameter - p.standoff);
+  require(clearance < canon_length, "moreau::jet::run_jet",
+          "the canon is shorter than its clearance above the target; bead_diameter_max", p.bead_diameter_max);
+  walls.canon_flight = w.add(boundaries::cylinder<double>{.origin = {0, 0, clearance}, .axis = {0, 0, 1},
+                                                          .radius = R, .length = canon_length - clearance},
+                             steel);
+  w.set_wall_enabled(walls.canon_flight, false);
+  walls.floor = w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, steel);
+  walls.target = w.add(boundaries::plane<double>{.point = {0, 0, -p.standoff}, .normal = {0, 0, 1}}, steel);
+  w.set_wall_enabled(walls.target, false);
+  return walls;
+}
+
+// Step 3: gravity settling on the floor until KE < settle_energy_ratio · Σ m g H_deposit; then
+// the sample height H_s = bed_height() and volume V = S H_s.
+template <class World, class BedHeight>
+void settle(World& w, jet_run& run, double deposit_height, BedHeight&& bed_height) {
+  const jet_parameters& p = run.parameters;
+  const auto t_settle = std::chrono::steady_clock::now();
+  double weight = 0;
+  for (const double im : w.bodies().inverse_mass) weight += 9.81 / im;
+  const double energy_scale = weight * deposit_height;
+  for (run.sample.settle_steps = 0; run.sample.settle_steps < p.settle_max_steps; ++run.sample.settle_steps) {
+    w.step(p.settle_time_step);
+    if (run.sample.settle_steps > 10 && w.kinetic_energy() < p.settle_energy_ratio * energy_scale) {
+      run.sample.settled = true;
+      break;
+    }
+  }
+  run.settle_seconds = seconds_since(t_settle);
+  run.sample.height = bed_height();
+  run.sample.volume = run.canon_area * run.sample.height;
+}
+
+// Step 4 on the world: water beads get the density of eq. M and the "equivalent fluid"
+// friction with everything; abrasive beads the garnet density; λ̄ from the (volume-equivalent)
+// radii, one per body slot.
+template <class World>
+void apply_phases(World& w, jet_run& run, const jet_materials& m, std::span<const double> radii) {
+  const jet_parameters& p = run.parameters;
+  const auto water = w.add_material({.density = run.sample.phases.water_bead_density});
+  for (const auto other : {m.settling, m.abrasive, m.steel, water})
+    w.set_interaction(water, other, {.friction = p.water_friction, .restitution = 0.0});
+  for (std::size_t i = 0; i < w.body_count(); ++i)
+    w.set_body_material(i, run.sample.phases.is_abrasive[i] ? m.abrasive : water);
+  double lambda_sum = 0;
+  for (std::size_t i = 0; i < w.body_count(); ++i) {
+    const double mass = 1 / w.bodies().inverse_mass[i];
+    lambda_sum += 1 / drag::quadratic::inverse_length(radii[i], mass, w.parameters().drag);
+  }
+  run.sample.mean_drag_length = lambda_sum / double(w.body_count());
+}
+
+// Steps 5–7, shared by the sphere and the polyhedral jets: floor removed, target in place,
+// every bead at (0, 0, −v0) without spin, then the flight onto the target, sensed ring by ring;
+// sinks keep the cost bounded. r_min, r_max: smallest and largest (volume-equivalent) radius.
+template <class World, class Progress, class Observer>
+void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_t seed_solver, double r_min,
+                    double r_max, Progress&& progress, Observer&& observer) {
+  const jet_parameters& p = run.parameters;
+  const double v0 = run.exit_velocity;
+  w.set_wall_enabled(walls.floor, false);
+  w.set_wall_enabled(walls.canon_settling, false);
+  w.set_wall_enabled(walls.canon_flight, true);
+  w.set_wall_enabled(walls.target, true);
+  for (std::size_t i = 0; i < w.body_count(); ++i) {
+    w.bodies().velocity[i] = {0, 0, -v0};
+    w.bodies().angular_velocity[i].setZero();
+  }
+  w.bodies_changed();
+  w.parameters().solver = {.tolerance = p.tolerance, .sweeps_per_check = p.sweeps_per_check,
+                           .max_checks = p.max_checks, .seed = seed_solver};
+  run.time_step = p.time_step > 0 ? p.time_step : p.displacement_fraction * r_min / v0;
+  const double end_time = p.end_time > 0 ? p.end_time : (p.standoff + 2.5 * run.sample.height) / v0;
+
+  const auto t_flight = std::chrono::steady_clock::now();
+  run.sensor.emplace(walls.target, vec3<double>{0, 0, -p.standoff}, p.rings);
+  jet_sinks sinks(p, v0, r_max);
+  run.flight.energy_start = w.kinetic_energy() + w.potential_energy();
+  const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
+  const std::uint64_t progress_every = std::max<std::uint64_t>(1, steps / 50);
+  for (std::uint64_t k = 0; k < steps && w.body_count() > 0; ++k) {
+    if (k % progress_every == 0) progress(double(k) / double(steps));
+    step_report r = w.step(run.time_step);
+    const auto t_obs = std::chrono::steady_clock::now();
+    (*run.sensor)(w, r);
+    observer(std::as_const(w), std::as_const(r));
+    run.beads_removed += sinks.apply(w);
+    r.observer_seconds = seconds_since(t_obs);
+    run.flight.add(r);
+  }
+  progress(1.0);
+  run.flight_seconds = seconds_since(t_flight);
+  run.flight.energy_end = w.kinetic_energy() + w.potential_energy();
+}
 }  // namespace detail
 
 /// No progress reporting.
@@ -212,19 +370,7 @@ template <class Progress = no_progress, class Observer = null_observer>
 
   // 1. Granulometry: draw beads until their volume fills φ = 0.6 of the intended column.
   const auto t_deposit = std::chrono::steady_clock::now();
-  const uniform_by_number sizes{p.bead_diameter_min, p.bead_diameter_max};
-  sizes.validate();
-  std::vector<double> radii;
-  {
-    split_mix64 rng(seed_granulometry);
-    const double target_volume = 0.6 * run.canon_area * p.column_height;
-    double volume = 0;
-    while (p.bead_count > 0 ? radii.size() < p.bead_count : volume < target_volume) {
-      const double r = sizes.sample(rng) / 2;
-      radii.push_back(r);
-      volume += 4.0 / 3.0 * math::pi<double> * r * r * r;
-    }
-  }
+  const std::vector<double> radii = detail::draw_radii(p, run.canon_area, seed_granulometry);
   run.sample.beads_requested = radii.size();
 
   // 2. Geometric deposit in the canon on the floor z = 0.
@@ -234,70 +380,25 @@ template <class Progress = no_progress, class Observer = null_observer>
   run.deposit_seconds = detail::seconds_since(t_deposit);
 
   // 3. World, walls and gravity settling with NSCD (drag acts past the exit plane only).
-  const double v0 = run.exit_velocity;
-  world<jet_config> w{{.gravity = {0, 0, -9.81},
-                       .contact_law = {.friction = p.abrasive_friction},
-                       .integrator = {.theta = p.theta},
-                       .solver = {.tolerance = p.tolerance, .sweeps_per_check = 10, .max_checks = 500,
-                                  .seed = seed_solver},
-                       .drag = {.air_density = p.air_density, .drag_coefficient = p.drag_coefficient,
-                                .region = {.point = {0, 0, 0}, .normal = {0, 0, -1}}}}};
-  const auto settling_material = w.add_material({.density = p.water_density});
-  const auto abrasive = w.add_material({.density = p.abrasive_density});
-  const auto steel = w.add_material({.density = 7800});
-  const double canon_length = std::max(5e-3, 1.5 * deposit.bed_height);
-  // The canon while the sample settles on the floor: down to the floor.
-  const auto canon_settling = w.add(
-      boundaries::cylinder<double>{.origin = {0, 0, 0}, .axis = {0, 0, 1}, .radius = R, .length = canon_length}, steel);
-  // The canon in flight ends a clearance c = max(d_max, 5 d̄ − h) above the exit plane.
-  // For h ≥ 5 d̄ − d_max (0.66 mm by default) c = d_max: the beads of the layer touching the
-  // target are out of the tube and escape sideways, and since beads leave at v0 the 0.24 mm cut
-  // off does not matter. At h = 0 the target closes the tube: a slit of one or two bead
-  // diameters between tube end and target clogs like a silo orifice (beads arch over it; F fell
-  // below 5 N within 10 µs), so the slit is widened to 5 mean diameters, an orifice size at
-  // which granular discharge rarely jams (Zuriguel et al., PRE 71, 2005), and the jet spreads.
-  const double mean_diameter = 0.5 * (p.bead_diameter_min + p.bead_diameter_max);
-  const double clearance = std::max(p.bead_diameter_max, 5 * mean_diameter - p.standoff);
-  require(clearance < canon_length, "moreau::jet::run_jet",
-          "the canon is shorter than its clearance above the target; bead_diameter_max", p.bead_diameter_max);
-  const auto canon_flight = w.add(boundaries::cylinder<double>{.origin = {0, 0, clearance}, .axis = {0, 0, 1},
-                                                               .radius = R, .length = canon_length - clearance},
-                                  steel);
-  w.set_wall_enabled(canon_flight, false);
-  const auto floor = w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, steel);
-  const auto target = w.add(boundaries::plane<double>{.point = {0, 0, -p.standoff}, .normal = {0, 0, 1}}, steel);
-  w.set_wall_enabled(target, false);
+  world<jet_config> w{detail::jet_world_definition<world<jet_config>>(p, seed_solver)};
+  const detail::jet_materials materials = detail::add_jet_materials(w, p);
+  const detail::jet_walls walls = detail::add_jet_walls(w, p, deposit.bed_height, materials.steel);
   double r_min = std::numeric_limits<double>::infinity(), r_max = 0;
   for (std::size_t i = 0; i < radii.size(); ++i) {
     if (std::isnan(deposit.centres[i].x())) continue;
-    w.add_body({radii[i]}, {.position = deposit.centres[i], .material = settling_material});
+    w.add_body({radii[i]}, {.position = deposit.centres[i], .material = materials.settling});
     r_min = std::min(r_min, radii[i]);
     r_max = std::max(r_max, radii[i]);
   }
   run.sample.beads = w.body_count();
   require(run.sample.beads > 0, "moreau::jet::run_jet", "the deposit placed no bead; beads requested",
           run.sample.beads_requested);
-
-  const auto t_settle = std::chrono::steady_clock::now();
-  const auto bed_height = [&] {
+  detail::settle(w, run, deposit.bed_height, [&] {
     double h = 0;
     for (std::size_t i = 0; i < w.body_count(); ++i)
       h = std::max(h, w.bodies().position[i].z() + w.bodies().shape[i].radius);
     return h;
-  };
-  double weight = 0;
-  for (const double im : w.bodies().inverse_mass) weight += 9.81 / im;
-  const double energy_scale = weight * deposit.bed_height;
-  for (run.sample.settle_steps = 0; run.sample.settle_steps < p.settle_max_steps; ++run.sample.settle_steps) {
-    w.step(p.settle_time_step);
-    if (run.sample.settle_steps > 10 && w.kinetic_energy() < p.settle_energy_ratio * energy_scale) {
-      run.sample.settled = true;
-      break;
-    }
-  }
-  run.settle_seconds = detail::seconds_since(t_settle);
-  run.sample.height = bed_height();
-  run.sample.volume = run.canon_area * run.sample.height;
+  });
   double bead_volume = 0;
   std::vector<double> kept_radii;
   for (std::size_t i = 0; i < w.body_count(); ++i) {
@@ -312,53 +413,9 @@ template <class Progress = no_progress, class Observer = null_observer>
                                      .abrasive_density = p.abrasive_density,
                                      .water_density = p.water_density,
                                      .seed = seed_phases});
-  const auto water = w.add_material({.density = run.sample.phases.water_bead_density});
-  for (const auto other : {settling_material, abrasive, steel, water})
-    w.set_interaction(water, other, {.friction = p.water_friction, .restitution = 0.0});
-  for (std::size_t i = 0; i < w.body_count(); ++i)
-    w.set_body_material(i, run.sample.phases.is_abrasive[i] ? abrasive : water);
-  double lambda_sum = 0;
-  for (std::size_t i = 0; i < w.body_count(); ++i) {
-    const double m = 1 / w.bodies().inverse_mass[i], r = w.bodies().shape[i].radius;
-    lambda_sum += 1 / drag::quadratic::inverse_length(r, m, w.parameters().drag);
-  }
-  run.sample.mean_drag_length = lambda_sum / double(w.body_count());
+  detail::apply_phases(w, run, materials, kept_radii);
 
-  // 5. Launch: floor removed, target in place, every bead at (0, 0, −v0), no spin.
-  w.set_wall_enabled(floor, false);
-  w.set_wall_enabled(canon_settling, false);
-  w.set_wall_enabled(canon_flight, true);
-  w.set_wall_enabled(target, true);
-  for (std::size_t i = 0; i < w.body_count(); ++i) {
-    w.bodies().velocity[i] = {0, 0, -v0};
-    w.bodies().angular_velocity[i].setZero();
-  }
-  w.bodies_changed();
-  w.parameters().solver = {.tolerance = p.tolerance, .sweeps_per_check = p.sweeps_per_check,
-                           .max_checks = p.max_checks, .seed = seed_solver};
-  run.time_step = p.time_step > 0 ? p.time_step : p.displacement_fraction * r_min / v0;
-  const double end_time = p.end_time > 0 ? p.end_time : (p.standoff + 2.5 * run.sample.height) / v0;
-
-  // 6–7. Flight and impact, sensed ring by ring; sinks keep the cost bounded.
-  const auto t_flight = std::chrono::steady_clock::now();
-  run.sensor.emplace(target, vec3<double>{0, 0, -p.standoff}, p.rings);
-  detail::jet_sinks sinks(p, v0, r_max);
-  run.flight.energy_start = w.kinetic_energy() + w.potential_energy();
-  const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
-  const std::uint64_t progress_every = std::max<std::uint64_t>(1, steps / 50);
-  for (std::uint64_t k = 0; k < steps && w.body_count() > 0; ++k) {
-    if (k % progress_every == 0) progress(double(k) / double(steps));
-    step_report r = w.step(run.time_step);
-    const auto t_obs = std::chrono::steady_clock::now();
-    (*run.sensor)(w, r);
-    observer(std::as_const(w), std::as_const(r));
-    run.beads_removed += sinks.apply(w);
-    r.observer_seconds = detail::seconds_since(t_obs);
-    run.flight.add(r);
-  }
-  progress(1.0);
-  run.flight_seconds = detail::seconds_since(t_flight);
-  run.flight.energy_end = w.kinetic_energy() + w.potential_energy();
+  detail::launch_and_fly(w, run, walls, seed_solver, r_min, r_max, progress, observer);
   return run;
 }
 

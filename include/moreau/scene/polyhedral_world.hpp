@@ -7,7 +7,8 @@
 // One step, as data flowing:
 //   validate state + step guard → x_m = x + (1−θ)Δt v, R_m = torque-free rotation over (1−θ)Δt
 //   → grid over the bounding spheres at q_m → narrow phase per pair of shape types present
-//     (manifolds of ≤ 8 points, polyhedron_contacts.hpp) → match last step's points (warm start)
+//     (manifolds of ≤ 8 points; one point per vertex near a tube, polyhedron_contacts.hpp)
+//     → match last step's points (warm start)
 //   → v_free = D(v) + Δt g, ω_free = J_m⁻¹ L (the world angular momentum L = J ω is what a free
 //     body keeps) → records (rigid_contact_problem.hpp) → NLGS with the general local solve
 //   → x = x_m + θΔt v_{i+1};  rotation: L⁺ = L + ΔL (the contact torque impulses, applied at
@@ -240,7 +241,72 @@ class world<Config> {
                      static_cast<std::uint32_t>(spheres_.size() - 1), shape.radius, shape.radius);
   }
 
-  /// Tell the world that body states were edited through bodies().
+  /// Changes the material of body `slot`; its mass and inertia follow the new density.
+  void set_body_material(std::size_t slot, std::uint32_t material) {
+    require(slot < bodies_.size(), "moreau::world::set_body_material", "no such body slot", slot);
+    materials_.check_index(material);
+    const scalar density = scalar(materials_[material].density);
+    const std::uint32_t index = bodies_.shape_index[slot];
+    scalar mass;
+    vec3<scalar> inertia;
+    if (bodies_.shape_type[slot] == polyhedron_kind) {
+      mass = density * polyhedra_[index].volume();
+      inertia = mass * polyhedra_[index].principal_moments();
+    } else {
+      if constexpr (has_spheres) {
+        mass = density * spheres_[index].volume();
+        inertia = vec3<scalar>::Constant(mass * spheres_[index].unit_inertia_scalar());
+      }
+    }
+    bodies_.material[slot] = material;
+    bodies_.inverse_mass[slot] = 1 / mass;
+    bodies_.principal_inertia[slot] = inertia;
+  }
+
+  /// Removes the bodies for which keep(slot) is false; the others keep their order, slots and
+  /// contacts' warm start follow. Returns how many were removed. O(N + contacts).
+  template <class Keep> std::size_t remove_bodies_if_not(Keep&& keep) {
+    const std::size_t n = bodies_.size();
+    new_slot_.assign(n, removed_slot);
+    std::uint32_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (keep(i)) new_slot_[i] = kept++;
+    if (kept == n) return 0;
+    const auto compact = [&](auto& v) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (new_slot_[i] != removed_slot) v[new_slot_[i]] = v[i];
+      v.resize(kept);
+    };
+    compact(bodies_.position);
+    compact(bodies_.orientation);
+    compact(bodies_.velocity);
+    compact(bodies_.angular_velocity);
+    compact(bodies_.inverse_mass);
+    compact(bodies_.principal_inertia);
+    compact(bodies_.material);
+    compact(bodies_.id);
+    compact(bodies_.shape_type);
+    compact(bodies_.shape_index);
+    compact(bodies_.bounding_radius);
+    compact(bodies_.inscribed_radius);
+    // Kept bodies keep their relative order, so a pair's (a < b) order never swaps.
+    std::size_t w = 0;
+    for (previous_contact p : previous_) {
+      if (new_slot_[p.a] == removed_slot) continue;
+      p.a = new_slot_[p.a];
+      if (!(p.partner & wall_bit)) {
+        if (new_slot_[p.partner] == removed_slot) continue;
+        p.partner = new_slot_[p.partner];
+      }
+      previous_[w++] = p;
+    }
+    previous_.resize(w);
+    records_.clear();
+    info_.clear();
+    return n - kept;
+  }
+
+  /// Tell the world that body states were edited through bodies() (nothing is cached from them).
   void bodies_changed() noexcept {}
 
   // ---- stepping ---------------------------------------------------------------------
@@ -332,7 +398,7 @@ class world<Config> {
     vec3<scalar> normal;
     vec3<scalar> point;
     scalar gap;
-    std::uint8_t points_in_manifold;
+    std::uint8_t points_in_manifold;  // 0: one of a wall's per-vertex contacts
   };
 
   void check_state_input(const rigid_body_state<scalar>& s, std::string_view where) const {
@@ -526,8 +592,10 @@ class world<Config> {
       for (std::uint32_t w = 0; w < cylinders_.size(); ++w) {
         if (!cylinder_enabled_[w]) continue;
         if (poly) {
-          if (auto m = contact::collide_polyhedron_cylinder(polyhedron(i), pose(i), cylinders_[w], alert))
-            push_manifold(i, wall_bit | cylinder_bit | w, *m);
+          contact::for_each_vertex_in_tube(polyhedron(i), pose(i), cylinders_[w], alert,
+                                           [&](const vec3<scalar>& normal, const vec3<scalar>& point, scalar gap) {
+                                             detected_.push_back({i, wall_bit | cylinder_bit | w, normal, point, gap, 0});
+                                           });
         } else if constexpr (has_spheres) {
           if (auto g = contact::collide_sphere_wall(predicted_[i], spheres_[bodies_.shape_index[i]].radius,
                                                     cylinders_[w], alert))
@@ -719,6 +787,7 @@ class world<Config> {
   std::vector<std::uint32_t> previous_start_;
   std::vector<std::uint32_t> previous_sorted_;
   std::vector<bool> previous_used_;
+  std::vector<std::uint32_t> new_slot_;
 };
 
 }  // namespace moreau

@@ -284,6 +284,31 @@ template <std::floating_point T>
   return m;
 }
 
+/// Polyhedron a inside a tube (b), one contact per vertex: fn(normal, position, gap) for every
+/// vertex within the axial extent with R − ρ ≤ alert, each with its own radial normal (towards
+/// the axis) and exact gap, position halfway across the gap. The inside of a tube is convex, so
+/// a polyhedron whose vertices are inside is inside: the vertices are all the contacts there
+/// are, whatever the contact regions (a flat face against the curved wall touches along two
+/// edges at normals 2 atan(w/2R) apart, which one shared normal cannot serve). A centroid
+/// outside the tube is free, as in collide_polyhedron_cylinder.
+template <std::floating_point T, class Fn>
+void for_each_vertex_in_tube(const shapes::convex_polyhedron<T>& a, const rigid_pose<T>& pose_a,
+                             const boundaries::cylinder<T>& wall, T alert, Fn&& fn) {
+  const vec3<T> axis = wall.axis.normalized();
+  const boundaries::cylinder<T> tube{wall.origin, axis, wall.radius, wall.length};
+  const T rho_centre = tube.radial_distance(pose_a.position);
+  if (rho_centre > wall.radius || rho_centre + a.bounding_radius() < wall.radius - alert) return;
+  const mat3<T> r = pose_a.orientation.toRotationMatrix();
+  for (const auto& v : a.vertices()) {
+    const vec3<T> x = pose_a.position + r * v;
+    if (!tube.within_extent(x)) continue;
+    const T d = wall.radius - tube.radial_distance(x);
+    if (!(d <= alert)) continue;
+    const vec3<T> n = tube.normal_at(x);
+    fn(n, vec3<T>(x - d / 2 * n), d);
+  }
+}
+
 /// Polyhedron a against a sphere b (centre, radius): the exact closest point q of the
 /// polyhedron to the centre c. Outside: q is the nearest of the face projections that fall
 /// inside their face and the nearest edge points; n = (q − c)/‖q − c‖, g = ‖q − c‖ − r.
