@@ -6,11 +6,11 @@
 // shape set (scene/polyhedral_world.hpp).
 //
 // What differs from run_jet, and why:
-// - The abrasive beads are drawn before the deposit (assign_phases on the intended sample
-//   volume S·H_0, H_0 = bead volume/(0.6 S), the φ that sets the bead count). A grain reaches
-//   beyond the sphere of its volume, so putting it in place of a settled sphere would overlap
-//   its neighbours, and Moreau–Jean never pushes an overlap out (MODEL.md §4.3). Each grain is
-//   deposited as its bounding sphere instead, then the mixed sample settles with the true shapes.
+// - The abrasive beads are drawn before the deposit (assign_phases on the volume of a deposit
+//   of the spheres, see run_polyhedral_jet). A grain reaches beyond the sphere of its volume, so putting it in
+//   place of a settled sphere would overlap its neighbours, and Moreau–Jean never pushes an
+//   overlap out (MODEL.md §4.3). Each grain is deposited as its bounding sphere instead, then
+//   the mixed sample settles with the true shapes.
 // - After settling, the water-bead density follows eq. M with the measured volume V = S H_s and
 //   the abrasive set kept, so Cv = V_ab/V is the achieved ratio (reported), as in run_jet.
 // - λ_k of a grain uses its volume-equivalent radius (MODEL.md eq. λ for a sphere of its mass).
@@ -49,6 +49,14 @@ struct grain_shape {
   double aspect_short = 0.6;    ///< short / long semi-axis, in (0, 1] [-]
 };
 
+namespace detail {
+inline double kept_bead_volume(const std::vector<double>& radii) {
+  double v = 0;
+  for (const double r : radii) v += 4.0 / 3.0 * math::pi<double> * r * r * r;
+  return v;
+}
+}  // namespace detail
+
 /// Steps 1–7 with polyhedral abrasive; the same jet_run as run_jet (analyze() applies as is).
 template <class Progress = no_progress, class Observer = null_observer>
 [[nodiscard]] jet_run run_polyhedral_jet(const jet_parameters& p, const grain_shape& grains = {},
@@ -64,34 +72,39 @@ template <class Progress = no_progress, class Observer = null_observer>
   const std::uint64_t seed_granulometry = seeds(), seed_deposit = seeds(), seed_solver = seeds(), seed_phases = seeds(),
                       seed_grains = seeds();
 
-  // 1. Granulometry, then the abrasive beads on the intended volume (see the file header).
+  // 1. Granulometry, then the abrasive beads (see the file header).
   const auto t_deposit = std::chrono::steady_clock::now();
   const std::vector<double> radii = detail::draw_radii(p, run.canon_area, seed_granulometry);
   run.sample.beads_requested = radii.size();
-  double bead_volume = 0;
-  for (const double r : radii) bead_volume += 4.0 / 3.0 * math::pi<double> * r * r * r;
-  const phase_assignment drawn = assign_phases(radii, bead_volume / 0.6,
+
+  // 2. The grains, the abrasive set and the deposit. The sample volume the set is drawn on is
+  //    that of a deposit of the spheres (~0.03 s): with grains the sample settles ~6 % taller
+  //    (4.80 against 4.55 mm at Cv = 5 %, seed 1), so Cv comes out 4.75 % for 5 %; the achieved
+  //    value is what the run reports and uses (eq. M). A deposit of the drawn grains' bounding
+  //    spheres overshoots instead (5.9 % for 5 %): it is looser than the settled grains.
+  std::vector<shapes::convex_polyhedron<double>> grain_of(radii.size(), shapes::cube(1.0));
+  std::vector<quat<double>> orientation(radii.size(), quat<double>::Identity());
+  split_mix64 rng(seed_grains);
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    grain_of[i] = shapes::random_grain<double>({.vertex_count = grains.vertex_count,
+                                                .aspect_middle = grains.aspect_middle,
+                                                .aspect_short = grains.aspect_short,
+                                                .equivalent_diameter = 2 * radii[i]},
+                                               rng());
+    orientation[i] = quat<double>(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5)
+                         .normalized();
+  }
+  const deposit_result sphere_deposit = deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = seed_deposit});
+  require(sphere_deposit.bed_height > 0, where, "the deposit placed no bead; beads requested", radii.size());
+  const phase_assignment drawn = assign_phases(radii, run.canon_area * sphere_deposit.bed_height,
                                                {.abrasive_volume_ratio = p.abrasive_volume_ratio,
                                                 .abrasive_density = p.abrasive_density,
                                                 .water_density = p.water_density,
                                                 .seed = seed_phases});
-
-  // 2. Grains of the abrasive beads' volumes in random orientations; the deposit places each as
-  //    its bounding sphere.
-  std::vector<shapes::convex_polyhedron<double>> shapes_of(radii.size(), shapes::cube(1.0));
-  std::vector<quat<double>> orientation(radii.size(), quat<double>::Identity());
   std::vector<double> deposit_radii = radii;
-  split_mix64 rng(seed_grains);
   for (std::size_t i = 0; i < radii.size(); ++i) {
     if (!drawn.is_abrasive[i]) continue;
-    shapes_of[i] = shapes::random_grain<double>({.vertex_count = grains.vertex_count,
-                                                 .aspect_middle = grains.aspect_middle,
-                                                 .aspect_short = grains.aspect_short,
-                                                 .equivalent_diameter = 2 * radii[i]},
-                                                rng());
-    orientation[i] = quat<double>(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5)
-                         .normalized();
-    deposit_radii[i] = shapes_of[i].bounding_radius();
+    deposit_radii[i] = grain_of[i].bounding_radius();
     require(deposit_radii[i] < R, where, "a grain's bounding radius must be below the canon radius; grain radius",
             deposit_radii[i]);
   }
@@ -113,7 +126,7 @@ template <class Progress = no_progress, class Observer = null_observer>
     const rigid_body_state<double> state{.position = deposit.centres[i], .orientation = orientation[i],
                                          .material = materials.settling};
     if (drawn.is_abrasive[i])
-      w.add_body(shapes_of[i], state);
+      w.add_body(grain_of[i], state);
     else
       w.add_body(shapes::sphere<double>{radii[i]}, state);
     kept_radii.push_back(radii[i]);
@@ -135,8 +148,7 @@ template <class Progress = no_progress, class Observer = null_observer>
     }
     return h;
   });
-  double kept_volume = 0;
-  for (const double r : kept_radii) kept_volume += 4.0 / 3.0 * math::pi<double> * r * r * r;
+  const double kept_volume = detail::kept_bead_volume(kept_radii);
   run.sample.packing_fraction = kept_volume / run.sample.volume;
 
   // 4. Eq. M with the measured volume and the abrasive set drawn in step 1.
