@@ -176,6 +176,9 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
                                                     const local_solve_settings& settings) noexcept {
     vec3<T> b = u - c.delassus * c.impulse;
     b[0] += c.bias;
+    // Take-off: r = 0 solves the one-contact problem iff b_n ≥ 0 (then û = b + μ‖b_T‖e_N ∈ K*_μ);
+    // the open contacts of a pile (gap within the alert distance) skip the Newton solve.
+    if (b[0] >= T(0)) return vec3<T>::Zero();
     if (c.isotropic)
       return detail::exact_isotropic_solution(1 / double(c.delassus(0, 0)), 1 / double(c.delassus(1, 1)),
                                               b.template cast<double>(), double(c.friction))
