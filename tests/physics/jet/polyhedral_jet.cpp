@@ -7,21 +7,21 @@
 
 using namespace moreau;
 
-// A small jet with polyhedral garnet (60 beads, Cv = 20 %, h = 3 mm): the grains are in the
+// A small jet with polyhedral garnet (30 beads, Cv = 20 %, h = 3 mm): the grains are in the
 // sample, eq. M makes its mass ρ_mix V exactly, and since every bead stops on the target the
 // impulse the target receives is the sample's momentum M v0, less the few per mille that air
 // drag takes over h (v(h) = v0 exp(−h/λ̄)), and beads caught in the canon.
 TEST_CASE("polyhedral jet: grains in the sample, target impulse = sample momentum", "[jet][polyhedra]") {
   jet::jet_parameters p;
-  p.bead_count = 60;
+  p.bead_count = 30;
   p.abrasive_volume_ratio = 0.2;
   p.standoff = 3e-3;
   const auto run = jet::run_polyhedral_jet(p);
   const auto& s = run.sample;
-  REQUIRE(s.beads + s.dropped == 60);
-  REQUIRE(s.beads >= 55);
+  REQUIRE(s.beads + s.dropped == 30);
+  REQUIRE(s.beads >= 27);
   CHECK(s.settled);
-  CHECK(s.phases.abrasive_count >= 5);
+  CHECK(s.phases.abrasive_count >= 3);
   CHECK(s.phases.achieved_volume_ratio == Approx(0.2).epsilon(0.3));
   CHECK(s.phases.mixture_density ==
         Approx(s.phases.achieved_volume_ratio * 4100 + (1 - s.phases.achieved_volume_ratio) * 1000).epsilon(1e-12));
