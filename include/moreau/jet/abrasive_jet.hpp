@@ -199,6 +199,17 @@ struct jet_materials {
   std::uint32_t settling, abrasive, steel;
 };
 
+// A run with validated parameters, its canon section S = π R_c² and its exit velocity v0.
+inline jet_run start_run(const jet_parameters& p) {
+  p.validate();
+  jet_run run;
+  run.parameters = p;
+  const double R = p.canon_diameter / 2;
+  run.canon_area = math::pi<double> * R * R;
+  run.exit_velocity = p.launch_velocity();
+  return run;
+}
+
 // Step 1: bead radii drawn from the granulometry until their volume fills φ = 0.6 of the
 // intended column (or bead_count of them).
 inline std::vector<double> draw_radii(const jet_parameters& p, double canon_area, std::uint64_t seed) {
@@ -359,12 +370,8 @@ struct no_progress {
 /// `observer(world, report)` after every flight step (e.g. an io::vtk_writer).
 template <class Progress = no_progress, class Observer = null_observer>
 [[nodiscard]] jet_run run_jet(const jet_parameters& p, Progress&& progress = {}, Observer&& observer = {}) {
-  p.validate();
-  jet_run run;
-  run.parameters = p;
+  jet_run run = detail::start_run(p);
   const double R = p.canon_diameter / 2;
-  run.canon_area = math::pi<double> * R * R;
-  run.exit_velocity = p.launch_velocity();
   split_mix64 seeds(p.seed);
   const std::uint64_t seed_granulometry = seeds(), seed_deposit = seeds(), seed_solver = seeds(), seed_phases = seeds();
 

@@ -62,12 +62,8 @@ template <class Progress = no_progress, class Observer = null_observer>
 [[nodiscard]] jet_run run_polyhedral_jet(const jet_parameters& p, const grain_shape& grains = {},
                                          Progress&& progress = {}, Observer&& observer = {}) {
   constexpr const char* where = "moreau::jet::run_polyhedral_jet";
-  p.validate();
-  jet_run run;
-  run.parameters = p;
+  jet_run run = detail::start_run(p);
   const double R = p.canon_diameter / 2;
-  run.canon_area = math::pi<double> * R * R;
-  run.exit_velocity = p.launch_velocity();
   split_mix64 seeds(p.seed);
   const std::uint64_t seed_granulometry = seeds(), seed_deposit = seeds(), seed_solver = seeds(), seed_phases = seeds(),
                       seed_grains = seeds();

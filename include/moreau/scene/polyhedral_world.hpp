@@ -145,8 +145,8 @@ class world<Config> {
   static_assert(detail::is_nlgs<solver_type>::value,
                 "moreau::world: scenes with polyhedra are solved by solvers::nonlinear_gauss_seidel<...>");
 
-  static constexpr std::uint32_t wall_bit = 0x80000000u;
-  static constexpr std::uint32_t cylinder_bit = 0x40000000u;
+  static constexpr std::uint32_t wall_bit = wall_set<scalar>::wall_bit;
+  static constexpr std::uint32_t cylinder_bit = wall_set<scalar>::cylinder_bit;
 
   /// Runtime numbers of a world, SI units, in the order of the policy slots (as the sphere world).
   struct definition {
@@ -186,10 +186,7 @@ class world<Config> {
   wall_handle add(const plane_type& wall, std::uint32_t material = 0) {
     wall.validate("moreau::world::add(plane)");
     materials_.check_index(material);
-    planes_.push_back(wall.normalized());
-    plane_material_.push_back(material);
-    plane_enabled_.push_back(true);
-    return {wall_handle::kind::plane, static_cast<std::uint32_t>(planes_.size() - 1)};
+    return walls_.add(wall, material);
   }
 
   wall_handle add(const cylinder_type& wall, std::uint32_t material = 0) {
@@ -198,17 +195,12 @@ class world<Config> {
     const cylinder_type c = wall.normalized();
     for (std::size_t i = 0; i < bodies_.size(); ++i)
       check_fits(c, bodies_.position[i], bodies_.inscribed_radius[i]);
-    cylinders_.push_back(c);
-    cylinder_material_.push_back(material);
-    cylinder_enabled_.push_back(true);
-    return {wall_handle::kind::cylinder, static_cast<std::uint32_t>(cylinders_.size() - 1)};
+    return walls_.add(c, material);
   }
 
   /// Switches a wall on or off; handles stay valid.
   void set_wall_enabled(wall_handle w, bool enabled) {
-    auto& flags = w.type == wall_handle::kind::plane ? plane_enabled_ : cylinder_enabled_;
-    require(w.index < flags.size(), "moreau::world::set_wall_enabled", "no such wall", w.index);
-    flags[w.index] = enabled;
+    walls_.set_enabled(w, enabled);
   }
 
   /// Adds a convex polyhedron, its vertices in its body frame (centroid, principal axes: as
@@ -222,7 +214,7 @@ class world<Config> {
     scalar inscribed = std::numeric_limits<scalar>::infinity();
     for (const auto& f : shape.faces()) inscribed = std::min(inscribed, f.offset);
     require_positive(inscribed, where, "distance of the centroid to the nearest face");
-    for (const auto& c : cylinders_) check_fits(c, state.position, inscribed);
+    for (const auto& c : walls_.cylinders) check_fits(c, state.position, inscribed);
     polyhedra_.push_back(shape);
     return push_body(state, mass, vec3<scalar>(mass * shape.principal_moments()), polyhedron_kind,
                      static_cast<std::uint32_t>(polyhedra_.size() - 1), shape.bounding_radius(), inscribed);
@@ -235,7 +227,7 @@ class world<Config> {
     constexpr std::string_view where = "moreau::world::add_body(sphere)";
     require_positive(shape.radius, where, "radius");
     check_state_input(state, where);
-    for (const auto& c : cylinders_) check_fits(c, state.position, shape.radius);
+    for (const auto& c : walls_.cylinders) check_fits(c, state.position, shape.radius);
     const scalar mass = scalar(materials_[state.material].density) * shape.volume();
     require_positive(mass, where, "mass (density x volume)");
     spheres_.push_back(shape);
@@ -342,12 +334,12 @@ class world<Config> {
   [[nodiscard]] double time() const noexcept { return time_; }
   [[nodiscard]] double last_dt() const noexcept { return double(last_dt_); }
   [[nodiscard]] std::uint64_t step_count() const noexcept { return step_count_; }
-  [[nodiscard]] std::span<const plane_type> planes() const noexcept { return planes_; }
-  [[nodiscard]] std::span<const cylinder_type> cylinders() const noexcept { return cylinders_; }
+  [[nodiscard]] std::span<const plane_type> planes() const noexcept { return walls_.planes; }
+  [[nodiscard]] std::span<const cylinder_type> cylinders() const noexcept { return walls_.cylinders; }
 
   /// Is contact k with the given wall?
   [[nodiscard]] bool touches(std::size_t k, wall_handle w) const noexcept {
-    return info_[k].partner == wall_key(w);
+    return info_[k].partner == walls_.key(w);
   }
 
   /// Impulse of contact k on its body a, world frame [N s].
@@ -356,7 +348,7 @@ class world<Config> {
   /// Mean reaction of a wall on the bodies over the last step, Σ P_α/Δt [N] (world frame).
   [[nodiscard]] vec3<scalar> wall_reaction(wall_handle w) const noexcept {
     vec3<scalar> f = vec3<scalar>::Zero();
-    const std::uint32_t key = wall_key(w);
+    const std::uint32_t key = walls_.key(w);
     for (std::size_t k = 0; k < records_.size(); ++k)
       if (info_[k].partner == key) f += world_impulse(records_[k]);
     return last_dt_ > 0 ? vec3<scalar>(f / last_dt_) : f;
@@ -434,13 +426,6 @@ class world<Config> {
       require(inscribed < c.radius, "moreau::world", "body must be thinner than the cylinder it is in", inscribed);
   }
 
-  [[nodiscard]] std::uint32_t wall_key(wall_handle w) const noexcept {
-    return wall_bit | (w.type == wall_handle::kind::cylinder ? cylinder_bit : 0u) | w.index;
-  }
-  [[nodiscard]] std::uint32_t wall_material(std::uint32_t partner) const noexcept {
-    const std::uint32_t index = partner & ~(wall_bit | cylinder_bit);
-    return (partner & cylinder_bit) ? cylinder_material_[index] : plane_material_[index];
-  }
 
   using clock = std::chrono::steady_clock;
   static double seconds_since(clock::time_point t0) {
@@ -580,27 +565,27 @@ class world<Config> {
     });
     for (std::uint32_t i = 0; i < n; ++i) {
       const bool poly = bodies_.shape_type[i] == polyhedron_kind;
-      for (std::uint32_t w = 0; w < planes_.size(); ++w) {
-        if (!plane_enabled_[w]) continue;
+      for (std::uint32_t w = 0; w < walls_.planes.size(); ++w) {
+        if (!walls_.plane_enabled[w]) continue;
         if (poly) {
-          if (auto m = contact::collide_polyhedron_plane(polyhedron(i), pose(i), planes_[w], alert))
+          if (auto m = contact::collide_polyhedron_plane(polyhedron(i), pose(i), walls_.planes[w], alert))
             push_manifold(i, wall_bit | w, *m);
         } else if constexpr (has_spheres) {
-          if (auto g = contact::collide_sphere_wall(predicted_[i], spheres_[bodies_.shape_index[i]].radius, planes_[w],
+          if (auto g = contact::collide_sphere_wall(predicted_[i], spheres_[bodies_.shape_index[i]].radius, walls_.planes[w],
                                                     alert))
             push_sphere_point(i, wall_bit | w, *g);
         }
       }
-      for (std::uint32_t w = 0; w < cylinders_.size(); ++w) {
-        if (!cylinder_enabled_[w]) continue;
+      for (std::uint32_t w = 0; w < walls_.cylinders.size(); ++w) {
+        if (!walls_.cylinder_enabled[w]) continue;
         if (poly) {
-          contact::for_each_vertex_in_tube(polyhedron(i), pose(i), cylinders_[w], alert,
+          contact::for_each_vertex_in_tube(polyhedron(i), pose(i), walls_.cylinders[w], alert,
                                            [&](const vec3<scalar>& normal, const vec3<scalar>& point, scalar gap) {
                                              detected_.push_back({i, wall_bit | cylinder_bit | w, normal, point, gap, 0});
                                            });
         } else if constexpr (has_spheres) {
           if (auto g = contact::collide_sphere_wall(predicted_[i], spheres_[bodies_.shape_index[i]].radius,
-                                                    cylinders_[w], alert))
+                                                    walls_.cylinders[w], alert))
             push_sphere_point(i, wall_bit | cylinder_bit | w, *g);
         }
       }
@@ -675,7 +660,7 @@ class world<Config> {
       const bool is_wall = (d.partner & wall_bit) != 0;
       const std::uint32_t a = d.a;
       const std::uint32_t b = is_wall ? wall_body : d.partner;
-      const std::uint32_t mat_b = is_wall ? wall_material(d.partner) : bodies_.material[b];
+      const std::uint32_t mat_b = is_wall ? walls_.material_of(d.partner) : bodies_.material[b];
       const auto& pair = materials_.pair(bodies_.material[a], mat_b);
       record_type c{};
       c.a = a;
@@ -762,12 +747,7 @@ class world<Config> {
   store_type bodies_;
   std::vector<sphere_type> spheres_;
   std::vector<polyhedron_type> polyhedra_;
-  std::vector<plane_type> planes_;
-  std::vector<std::uint32_t> plane_material_;
-  std::vector<bool> plane_enabled_;
-  std::vector<cylinder_type> cylinders_;
-  std::vector<std::uint32_t> cylinder_material_;
-  std::vector<bool> cylinder_enabled_;
+  wall_set<scalar> walls_;
   std::uint64_t next_id_ = 0;
   double time_ = 0;
   std::uint64_t step_count_ = 0;

@@ -42,18 +42,11 @@
 #include <moreau/report/step_report.hpp>
 #include <moreau/scene/concepts.hpp>
 #include <moreau/scene/defaults.hpp>
+#include <moreau/scene/wall_set.hpp>
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/local_problem.hpp>
 
 namespace moreau {
-
-/// Handle of a wall: which kind and its index among walls of that kind.
-struct wall_handle {
-  enum class kind : std::uint8_t { plane, cylinder };
-  kind type;
-  std::uint32_t index;
-  friend bool operator==(const wall_handle&, const wall_handle&) = default;
-};
 
 /// Initial state of a body (SI units).
 template <std::floating_point T> struct body_state {
@@ -96,8 +89,8 @@ template <class Config> class world {
   using plane_type = boundaries::plane<scalar>;
   using cylinder_type = boundaries::cylinder<scalar>;
 
-  static constexpr std::uint32_t wall_bit = 0x80000000u;
-  static constexpr std::uint32_t cylinder_bit = 0x40000000u;
+  static constexpr std::uint32_t wall_bit = wall_set<scalar>::wall_bit;
+  static constexpr std::uint32_t cylinder_bit = wall_set<scalar>::cylinder_bit;
 
   /// Runtime numbers of a world, SI units. Declared in the order of the policy slots so
   /// designated initializers read like the config (STYLE.md §5.3).
@@ -140,10 +133,7 @@ template <class Config> class world {
   wall_handle add(const plane_type& wall, std::uint32_t material = 0) {
     wall.validate("moreau::world::add(plane)");
     require_material(material);
-    planes_.push_back(wall.normalized());
-    plane_material_.push_back(material);
-    plane_enabled_.push_back(true);
-    return {wall_handle::kind::plane, static_cast<std::uint32_t>(planes_.size() - 1)};
+    return walls_.add(wall, material);
   }
 
   wall_handle add(const cylinder_type& wall, std::uint32_t material = 0) {
@@ -151,17 +141,12 @@ template <class Config> class world {
     require_material(material);
     const cylinder_type c = wall.normalized();
     for (std::size_t i = 0; i < bodies_.size(); ++i) check_fits(c, bodies_.position[i], bodies_.shape[i].radius);
-    cylinders_.push_back(c);
-    cylinder_material_.push_back(material);
-    cylinder_enabled_.push_back(true);
-    return {wall_handle::kind::cylinder, static_cast<std::uint32_t>(cylinders_.size() - 1)};
+    return walls_.add(c, material);
   }
 
   /// Switches a wall on or off (the jet removes its temporary floor); handles stay valid.
   void set_wall_enabled(wall_handle w, bool enabled) {
-    auto& flags = w.type == wall_handle::kind::plane ? plane_enabled_ : cylinder_enabled_;
-    require(w.index < flags.size(), "moreau::world::set_wall_enabled", "no such wall", w.index);
-    flags[w.index] = enabled;
+    walls_.set_enabled(w, enabled);
   }
 
   /// Changes the material of body `slot`; its mass and inertia follow the new density.
@@ -185,7 +170,7 @@ template <class Config> class world {
     require(math::all_finite(state.angular_velocity), where, "angular_velocity must be finite",
             state.angular_velocity);
     require_material(state.material);
-    for (const auto& c : cylinders_) check_fits(c, state.position, shape.radius);
+    for (const auto& c : walls_.cylinders) check_fits(c, state.position, shape.radius);
     const scalar mass = scalar(materials_[state.material].density) * shape.volume();
     require_positive(mass, where, "mass (density x volume)");
     const std::uint64_t identity = next_id_++;
@@ -272,18 +257,18 @@ template <class Config> class world {
   /// Length of the last step taken [s] (0 before the first).
   [[nodiscard]] double last_dt() const noexcept { return double(last_dt_); }
   [[nodiscard]] std::uint64_t step_count() const noexcept { return step_count_; }
-  [[nodiscard]] std::span<const plane_type> planes() const noexcept { return planes_; }
-  [[nodiscard]] std::span<const cylinder_type> cylinders() const noexcept { return cylinders_; }
+  [[nodiscard]] std::span<const plane_type> planes() const noexcept { return walls_.planes; }
+  [[nodiscard]] std::span<const cylinder_type> cylinders() const noexcept { return walls_.cylinders; }
 
   /// Is contact k with the given wall?
   [[nodiscard]] bool touches(std::size_t k, wall_handle w) const noexcept {
-    return info_[k].partner == wall_key(w);
+    return info_[k].partner == walls_.key(w);
   }
 
   /// Mean reaction of a wall on the bodies over the last step, Σ P_α/Δt [N] (world frame).
   [[nodiscard]] vec3<scalar> wall_reaction(wall_handle w) const noexcept {
     vec3<scalar> f = vec3<scalar>::Zero();
-    const std::uint32_t key = wall_key(w);
+    const std::uint32_t key = walls_.key(w);
     for (std::size_t k = 0; k < records_.size(); ++k)
       if (info_[k].partner == key) f += world_impulse(records_[k]);
     if constexpr (is_compliant) return f;
@@ -416,13 +401,6 @@ template <class Config> class world {
               r);
   }
 
-  [[nodiscard]] std::uint32_t wall_key(wall_handle w) const noexcept {
-    return wall_bit | (w.type == wall_handle::kind::cylinder ? cylinder_bit : 0u) | w.index;
-  }
-  [[nodiscard]] std::uint32_t wall_material(std::uint32_t partner) const noexcept {
-    const std::uint32_t index = partner & ~(wall_bit | cylinder_bit);
-    return (partner & cylinder_bit) ? cylinder_material_[index] : plane_material_[index];
-  }
 
   using clock = std::chrono::steady_clock;
   static double seconds_since(clock::time_point t0) {
@@ -517,13 +495,13 @@ template <class Config> class world {
       if (auto g = contact::collide_spheres(x[i], radii_[i], x[j], radii_[j], alert)) detected_.push_back({i, j, *g});
     });
     for (std::uint32_t i = 0; i < n; ++i) {
-      for (std::uint32_t w = 0; w < planes_.size(); ++w)
-        if (plane_enabled_[w])
-          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], planes_[w], alert))
+      for (std::uint32_t w = 0; w < walls_.planes.size(); ++w)
+        if (walls_.plane_enabled[w])
+          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], walls_.planes[w], alert))
             detected_.push_back({i, wall_bit | w, *g});
-      for (std::uint32_t w = 0; w < cylinders_.size(); ++w)
-        if (cylinder_enabled_[w])
-          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], cylinders_[w], alert))
+      for (std::uint32_t w = 0; w < walls_.cylinders.size(); ++w)
+        if (walls_.cylinder_enabled[w])
+          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], walls_.cylinders[w], alert))
             detected_.push_back({i, wall_bit | cylinder_bit | w, *g});
     }
   }
@@ -621,7 +599,7 @@ template <class Config> class world {
       const std::uint32_t a = d.a;
       const std::uint32_t b = is_wall ? wall_body : d.partner;
       const auto& g = d.geometry;
-      const std::uint32_t mat_b = is_wall ? wall_material(d.partner) : bodies_.material[b];
+      const std::uint32_t mat_b = is_wall ? walls_.material_of(d.partner) : bodies_.material[b];
       const auto& pair = materials_.pair(bodies_.material[a], mat_b);
       // Relative normal velocity at the start of the step (for Newton restitution).
       const vec3<scalar> vb = is_wall ? vec3<scalar>::Zero() : bodies_.velocity[b];
@@ -803,7 +781,7 @@ template <class Config> class world {
       const bool is_wall = (d.partner & wall_bit) != 0;
       const std::uint32_t a = d.a, b = is_wall ? static_cast<std::uint32_t>(n) : d.partner;
       const auto& g = d.geometry;
-      const std::uint32_t mat_b = is_wall ? wall_material(d.partner) : bodies_.material[b];
+      const std::uint32_t mat_b = is_wall ? walls_.material_of(d.partner) : bodies_.material[b];
       const auto& pair = materials_.pair(bodies_.material[a], mat_b);
       const vec3<double> normal = g.normal.template cast<double>();
       // Relative velocity of a's contact point w.r.t. b's (lever arms from the centres).
@@ -864,12 +842,7 @@ template <class Config> class world {
   definition def_;
   contact::material_table<law> materials_;
   store_type bodies_;
-  std::vector<plane_type> planes_;
-  std::vector<std::uint32_t> plane_material_;
-  std::vector<cylinder_type> cylinders_;
-  std::vector<std::uint32_t> cylinder_material_;
-  std::vector<bool> plane_enabled_;
-  std::vector<bool> cylinder_enabled_;
+  wall_set<scalar> walls_;
   MOREAU_NO_UNIQUE_ADDRESS solver_type solver_{};
   broad_phase_type broad_phase_{};
 

@@ -128,11 +128,18 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       sum_r += double(square(r0));
       sum_u += double(square(u_full));
     }
+    return finish_measures(sums, sum_f, sum_q, sum_r, sum_u, problem.size());
+  }
+
+  /// The measures from their sums over n contacts: LMGC90's norms and the natural map relative
+  /// to max(‖q‖, ‖r‖, ‖u‖) (Siconos fc3d_compute_error).
+  static convergence_measures finish_measures(const lmgc90_norm_sums& sums, double sum_f, double sum_q, double sum_r,
+                                              double sum_u, std::size_t n) {
     convergence_measures m;
     // LMGC90's norms are relative to the reactions themselves; when the velocity change the
     // reactions make, QuadWR, is below 1e-10 of the RMS free velocity (a plug in free flight,
     // a released sample) they only measure round-off, and the problem is solved as it stands.
-    const double q_rms2 = sum_q / double(problem.size());
+    const double q_rms2 = sum_q / double(n);
     sums.finish(m, sums.sum_wrwr / double(std::max<std::size_t>(sums.loaded, 1)) <= 1e-20 * q_rms2);
     const double norm_scale = std::sqrt(std::max({sum_q, sum_r, sum_u}));
     m.natural_map_error =
@@ -209,13 +216,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       sum_r += double(r0.squaredNorm());
       sum_u += double(u_full.squaredNorm());
     }
-    convergence_measures m;
-    const double q_rms2 = sum_q / double(problem.size());
-    sums.finish(m, sums.sum_wrwr / double(std::max<std::size_t>(sums.loaded, 1)) <= 1e-20 * q_rms2);
-    const double norm_scale = std::sqrt(std::max({sum_q, sum_r, sum_u}));
-    m.natural_map_error =
-        norm_scale > std::numeric_limits<double>::epsilon() ? std::sqrt(sum_f) / norm_scale : std::sqrt(sum_f);
-    return m;
+    return finish_measures(sums, sum_f, sum_q, sum_r, sum_u, problem.size());
   }
 
  private:

@@ -5,30 +5,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include <moreau/moreau.hpp>
+#include "polyhedra_support.hpp"
 
 using namespace moreau;
+using test::mixed_config;
+using test::polyhedra_config;
+using test::total_mass;
 
 namespace {
-
-struct polyhedra_config : defaults<double> {
-  using shapes = shape_set<moreau::shapes::convex_polyhedron<double>>;
-};
-struct mixed_config : defaults<double> {
-  using shapes = shape_set<moreau::shapes::sphere<double>, moreau::shapes::convex_polyhedron<double>>;
-};
-
-constexpr double g = 9.81;
 
 // Rotation angle between two orientations [rad].
 double angle_between(const quat<double>& a, const quat<double>& b) {
   return 2 * std::asin(std::min(1.0, (a.conjugate() * b).vec().norm()));
-}
-
-template <class W> double total_mass(const W& w) {
-  double m = 0;
-  for (double im : w.bodies().inverse_mass) m += 1 / im;
-  return m;
 }
 
 }  // namespace
@@ -41,7 +29,7 @@ TEST_CASE("a cube resting on a plane for 10000 steps", "[rigid][polyhedra][rest]
   const auto floor = w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, m);
   const double edge = 0.01;
   w.add_body(shapes::cube(edge), {.position = {0, 0, edge / 2}, .material = m});
-  const double weight = total_mass(w) * g;
+  const double weight = total_mass(w) * test::g;
   double max_reaction_error = 0, max_sink = 0, max_angle = 0, max_shift = 0;
   std::size_t min_points = 99, max_points = 0;
   for (int k = 0; k < 10000; ++k) {
@@ -70,14 +58,14 @@ TEST_CASE("a cube on an incline sticks below the friction angle and slides with 
   const int steps = 500;
   for (const double degrees : {10.0, 15.0, 20.0, 30.0}) {
     const double alpha = degrees * math::pi<double> / 180;
-    world<polyhedra_config> w{{.gravity = {g * std::sin(alpha), 0, -g * std::cos(alpha)},
+    world<polyhedra_config> w{{.gravity = {test::g * std::sin(alpha), 0, -test::g * std::cos(alpha)},
                                .contact_law = {.friction = mu},
                                .solver = {.tolerance = 1e-8, .sweeps_per_check = 5, .max_checks = 200}}};
     const auto m = w.add_material({.density = 2500});
     w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, m);
     w.add_body(shapes::cube(edge), {.position = {0, 0, edge / 2}, .material = m});
     for (int k = 0; k < steps; ++k) REQUIRE(w.step(dt).solver.converged);
-    const double expected = std::max(0.0, g * (std::sin(alpha) - mu * std::cos(alpha))) * steps * dt;
+    const double expected = std::max(0.0, test::g * (std::sin(alpha) - mu * std::cos(alpha))) * steps * dt;
     INFO("alpha = " << degrees << " deg");
     CHECK(w.last_report().contacts == 4);
     CHECK(std::abs(w.bodies().velocity[0].x() - expected) < 1e-8 + 1e-6 * expected);
@@ -116,7 +104,7 @@ TEST_CASE("a tetrahedron dropped edge-first settles on a face", "[rigid][polyhed
   CHECK(w.last_report().contacts == 3);
   CHECK(down > 1 - 1e-9);
   CHECK(std::abs(w.bodies().position[0].z() - edge / std::sqrt(24.0)) < 1e-6 * edge);
-  CHECK(w.kinetic_energy() < 1e-12 * mass * g * edge);
+  CHECK(w.kinetic_energy() < 1e-12 * mass * test::g * edge);
   CHECK(max_penetration < 1e-6);
 }
 
@@ -140,7 +128,7 @@ TEST_CASE("a stack of 5 cubes stands still", "[rigid][polyhedra][rest]") {
   CHECK(w.last_report().contacts == 4 * n);
   CHECK(moved < 1e-6 * edge);
   CHECK(turned < 1e-6);
-  CHECK(w.wall_reaction(floor).z() == Approx(total_mass(w) * g).epsilon(1e-6));
+  CHECK(w.wall_reaction(floor).z() == Approx(total_mass(w) * test::g).epsilon(1e-6));
 }
 
 // Spheres beside polyhedra: a sphere resting on a cube and one on the floor. The sphere–floor
@@ -166,7 +154,7 @@ TEST_CASE("a mixed shape set: a sphere resting on a cube beside a sphere on the 
     }
   }
   CHECK(isotropic == 1);
-  CHECK(w.wall_reaction(floor).z() == Approx(total_mass(w) * g).epsilon(1e-6));
+  CHECK(w.wall_reaction(floor).z() == Approx(total_mass(w) * test::g).epsilon(1e-6));
   CHECK(std::abs(w.bodies().position[1].z() - edge - r) < 1e-9 * r);
   CHECK(std::abs(w.bodies().position[2].z() - r) < 1e-9 * r);
 }

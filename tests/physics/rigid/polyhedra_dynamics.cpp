@@ -5,26 +5,17 @@
 #include <algorithm>
 #include <cmath>
 
-#include <moreau/moreau.hpp>
+#include "polyhedra_support.hpp"
 
 using namespace moreau;
+using test::linear_momentum;
+using test::mixed_config;
+using test::polyhedra_config;
 
 namespace {
 
-struct polyhedra_config : defaults<double> {
-  using shapes = shape_set<moreau::shapes::convex_polyhedron<double>>;
-};
-struct mixed_config : defaults<double> {
-  using shapes = shape_set<moreau::shapes::sphere<double>, moreau::shapes::convex_polyhedron<double>>;
-};
-
-template <class W> vec3<double> linear_momentum(const W& w) {
-  vec3<double> p = vec3<double>::Zero();
-  for (std::size_t i = 0; i < w.body_count(); ++i) p += w.bodies().velocity[i] / w.bodies().inverse_mass[i];
-  return p;
-}
-// Σ x × m v + L_i about the origin.
-template <class W> vec3<double> angular_momentum(const W& w) {
+// Σ x × m v + L_i about the origin, L_i = R I Rᵀ ω of each body.
+template <class W> vec3<double> total_angular_momentum(const W& w) {
   vec3<double> l = vec3<double>::Zero();
   for (std::size_t i = 0; i < w.body_count(); ++i)
     l += w.bodies().position[i].cross(w.bodies().velocity[i] / w.bodies().inverse_mass[i]) + w.angular_momentum(i);
@@ -95,7 +86,7 @@ TEST_CASE("impacts of random grains conserve momentum and never create energy", 
     else
       w.add_body(grain(2 * seed + 1), {.position = vec3<double>(0, 0, 1.5 * d) + offset,
                                        .orientation = random_orientation(), .velocity = {0, 0, -1}, .material = m});
-    const vec3<double> p0 = linear_momentum(w), l0 = angular_momentum(w);
+    const vec3<double> p0 = linear_momentum(w), l0 = total_angular_momentum(w);
     const double e0 = w.kinetic_energy();
     const double p_scale = 2 / w.bodies().inverse_mass[0], l_scale = p_scale * d;
     double max_energy = e0;
@@ -108,7 +99,7 @@ TEST_CASE("impacts of random grains conserve momentum and never create energy", 
     INFO("seed " << seed);
     CHECK(touched > 0);
     CHECK((linear_momentum(w) - p0).norm() < 1e-12 * p_scale);
-    CHECK((angular_momentum(w) - l0).norm() < 1e-12 * l_scale);
+    CHECK((total_angular_momentum(w) - l0).norm() < 1e-12 * l_scale);
     CHECK(max_energy <= e0 * (1 + 1e-9));
     CHECK(w.kinetic_energy() < e0);
   }
