@@ -148,32 +148,13 @@ class world<Config> {
   static constexpr std::uint32_t wall_bit = wall_set<scalar>::wall_bit;
   static constexpr std::uint32_t cylinder_bit = wall_set<scalar>::cylinder_bit;
 
-  /// Runtime numbers of a world, SI units, in the order of the policy slots (as the sphere world).
-  struct definition {
-    vec3<scalar> gravity{scalar(0), scalar(0), scalar(-9.81)};  ///< body force per unit mass [m/s²]
-    typename law::parameters contact_law{};                     ///< defaults for unset material pairs
-    typename integrator_type::parameters integrator{};          ///< θ, step guard
-    typename solver_type::parameters solver{};                  ///< tolerance, sweeps, local solver
-    typename drag_type::parameters drag{};                      ///< fluid (volume-equivalent radius)
-    typename broad_phase_type::parameters broad_phase{};        ///< grid over the bounding spheres
-    /// Detection margin [m]: gap ≤ alert_distance + alert_fraction·(smallest inscribed radius)
-    /// + 2(max point speed + ‖g‖Δt)Δt. Larger = more (open) contacts in the problem.
-    double alert_distance = 0.0;
-    double alert_fraction = 0.05;  ///< margin in units of the smallest inscribed radius [-]
-  };
+  /// Runtime numbers of a world, SI units (scene/world_definition.hpp).
+  using definition = world_definition<Config>;
 
   world() : world(definition{}) {}
   explicit world(const definition& def) : def_(def), materials_(law::pair_defaults(def.contact_law)) {
-    constexpr std::string_view where = "moreau::world";
-    require(math::all_finite(def_.gravity), where, "gravity must be finite", def_.gravity);
-    law::validate(def_.contact_law, where);
-    integrator_type::validate(def_.integrator, where);
-    solver_type::validate(def_.solver, where);
+    def_.validate("moreau::world");
     broad_phase_ = broad_phase_type(def_.broad_phase);
-    require(std::isfinite(def_.alert_distance) && def_.alert_distance >= 0.0, where,
-            "alert_distance must be finite and >= 0", def_.alert_distance);
-    require(std::isfinite(def_.alert_fraction) && def_.alert_fraction >= 0.0, where,
-            "alert_fraction must be finite and >= 0", def_.alert_fraction);
   }
 
   // ---- scene building ---------------------------------------------------------------

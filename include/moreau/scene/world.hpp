@@ -43,6 +43,7 @@
 #include <moreau/scene/concepts.hpp>
 #include <moreau/scene/defaults.hpp>
 #include <moreau/scene/wall_set.hpp>
+#include <moreau/scene/world_definition.hpp>
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/local_problem.hpp>
 
@@ -92,35 +93,13 @@ template <class Config> class world {
   static constexpr std::uint32_t wall_bit = wall_set<scalar>::wall_bit;
   static constexpr std::uint32_t cylinder_bit = wall_set<scalar>::cylinder_bit;
 
-  /// Runtime numbers of a world, SI units. Declared in the order of the policy slots so
-  /// designated initializers read like the config (STYLE.md §5.3).
-  struct definition {
-    vec3<scalar> gravity{scalar(0), scalar(0), scalar(-9.81)};  ///< body force per unit mass [m/s²]
-    typename law::parameters contact_law{};                     ///< defaults for unset material pairs
-    typename integrator_type::parameters integrator{};          ///< θ, step guard
-    typename solver_type::parameters solver{};                  ///< tolerance, sweeps
-    typename drag_type::parameters drag{};                      ///< fluid
-    typename broad_phase_type::parameters broad_phase{};        ///< grid
-    /// Detection margin [m]. Contacts are detected when gap ≤ alert_distance +
-    /// alert_fraction·r_min + 2(v_max + ‖g‖Δt)Δt: the last term covers any closing within the
-    /// step, the margins keep resting contacts persistent (warm start). Larger = more
-    /// (open) contacts in the problem.
-    double alert_distance = 0.0;
-    double alert_fraction = 0.05;  ///< margin in units of the smallest radius [-]
-  };
+  /// Runtime numbers of a world, SI units (scene/world_definition.hpp).
+  using definition = world_definition<Config>;
 
   world() : world(definition{}) {}
   explicit world(const definition& def) : def_(def), materials_(law::pair_defaults(def.contact_law)) {
-    constexpr std::string_view where = "moreau::world";
-    require(math::all_finite(def_.gravity), where, "gravity must be finite", def_.gravity);
-    law::validate(def_.contact_law, where);
-    integrator_type::validate(def_.integrator, where);
-    solver_type::validate(def_.solver, where);
+    def_.validate("moreau::world");
     broad_phase_ = broad_phase_type(def_.broad_phase);
-    require(std::isfinite(def_.alert_distance) && def_.alert_distance >= 0.0, where,
-            "alert_distance must be finite and >= 0", def_.alert_distance);
-    require(std::isfinite(def_.alert_fraction) && def_.alert_fraction >= 0.0, where,
-            "alert_fraction must be finite and >= 0", def_.alert_fraction);
   }
 
   // ---- scene building ---------------------------------------------------------------
