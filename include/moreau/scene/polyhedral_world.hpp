@@ -197,6 +197,7 @@ class world<Config> {
     require_positive(inscribed, where, "distance of the centroid to the nearest face");
     for (const auto& c : walls_.cylinders) check_fits(c, state.position, inscribed);
     polyhedra_.push_back(shape);
+    polyhedron_drag_radius_.push_back(shape.equivalent_diameter() / 2);
     return push_body(state, mass, vec3<scalar>(mass * shape.principal_moments()), polyhedron_kind,
                      static_cast<std::uint32_t>(polyhedra_.size() - 1), shape.bounding_radius(), inscribed);
   }
@@ -615,7 +616,7 @@ class world<Config> {
     const vec3<scalar> dv = dt * def_.gravity;
     for (std::size_t i = 0; i < n; ++i) {
       if constexpr (drag_type::enabled) {
-        const scalar r_eq = bodies_.shape_type[i] == polyhedron_kind ? polyhedron(i).equivalent_diameter() / 2
+        const scalar r_eq = bodies_.shape_type[i] == polyhedron_kind ? polyhedron_drag_radius_[bodies_.shape_index[i]]
                                                                       : bodies_.bounding_radius[i];
         const vec3<double> v = drag_type::velocity_after(
             bodies_.velocity[i].template cast<double>(), bodies_.position[i].template cast<double>(), double(r_eq),
@@ -728,6 +729,7 @@ class world<Config> {
   store_type bodies_;
   std::vector<sphere_type> spheres_;
   std::vector<polyhedron_type> polyhedra_;
+  std::vector<scalar> polyhedron_drag_radius_;  // volume-equivalent radius of each polyhedron (drag) [m]
   wall_set<scalar> walls_;
   std::uint64_t next_id_ = 0;
   double time_ = 0;

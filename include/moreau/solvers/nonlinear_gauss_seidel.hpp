@@ -88,8 +88,13 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   /// Returns whether the criterion holds. Shared by the Jacobi solver.
   template <class Record>
   static bool check(const contact::contact_problem<Record>& problem, double tolerance, solve_report& report) {
+    return timed_check([&] { return measure(problem); }, tolerance, report);
+  }
+
+  /// A check from `measure()` (the measures at the current impulses): its cost, the criterion.
+  template <class Measure> static bool timed_check(Measure&& measure_now, double tolerance, solve_report& report) {
     const auto t0 = std::chrono::steady_clock::now();
-    report.measures = measure(problem);
+    report.measures = measure_now();
     report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++report.checks;
     report.error = Criterion::error(report.measures);
@@ -165,13 +170,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
         }
       }
       report.iterations += sweeps;
-      const auto t0 = std::chrono::steady_clock::now();
-      report.measures = measure(problem, params.local);
-      report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      ++report.checks;
-      report.error = Criterion::error(report.measures);
-      report.converged = Criterion::converged(report.measures, params.tolerance);
-      if (report.converged) break;
+      if (timed_check([&] { return measure(problem, params.local); }, params.tolerance, report)) break;
     }
     return report;
   }
