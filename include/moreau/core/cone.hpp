@@ -16,7 +16,7 @@ namespace moreau::math {
 template <std::floating_point T>
 [[nodiscard]] inline vec3<T> project_onto_cone(const vec3<T>& r, T mu) noexcept {
   const T rho = std::sqrt(r[1] * r[1] + r[2] * r[2]);
-  if (rho <= mu * r[0]) return r;
+  if (r[0] >= T(0) && rho <= mu * r[0]) return r;  // r_n ≥ 0 first: at μ = 0, ρ = 0 ≤ μ r_n = −0 held for r_n < 0
   if (mu * rho <= -r[0]) return vec3<T>::Zero();
   const T rn = (r[0] + mu * rho) / (T(1) + mu * mu);
   const T scale = rho > T(0) ? mu * rn / rho : T(0);

@@ -475,7 +475,10 @@ template <class Criterion = criteria::natural_map, class Order = order::shuffled
       const Eigen::Vector3d fresh = solve_one_contact(problem.delassus.diagonal_block(a), b,
                                                       problem.friction[Eigen::Index(a)], old, params.local)
                                         .reaction;
-      r.segment<3>(i) = omega == 1.0 ? fresh : Eigen::Vector3d(omega * fresh + (1 - omega) * old);
+      Eigen::Vector3d next = omega == 1.0 ? fresh : Eigen::Vector3d(omega * fresh + (1 - omega) * old);
+      // ω > 1 extrapolates past the local solution and can leave K_μ: projected SOR.
+      if (omega > 1.0) next = math::project_onto_cone(vec3<double>(next), problem.friction[Eigen::Index(a)]);
+      r.segment<3>(i) = next;
     }
   }
 

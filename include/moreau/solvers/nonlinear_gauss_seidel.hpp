@@ -163,7 +163,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       for (int sweep = 0; sweep < sweeps; ++sweep) {
         for (auto& c : problem.contacts) {
           vec3<T> p = rigid_local_solution(c, problem.local_velocity(c), params.local);
-          if (omega != T(1)) p = omega * p + (T(1) - omega) * c.impulse;
+          if (omega != T(1)) p = relaxed(p, c.impulse, omega, c.friction);
           const vec3<T> dp = p - c.impulse;
           c.impulse = p;
           problem.apply_impulse(c, dp);
@@ -224,11 +224,29 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     using impulse = typename Record::impulse_type;
     for (Record& c : problem.contacts) {
       impulse p = contact::local_solution(c, problem.local_velocity(c));
-      if constexpr (Relaxed) p = omega * p + (T(1) - omega) * c.impulse;
+      if constexpr (Relaxed) {
+        if constexpr (Record::has_tangent)
+          p = relaxed(p, c.impulse, omega, c.tangent.friction);
+        else
+          p = relaxed(p, c.impulse, omega, T(0));
+      }
       const impulse dp = p - c.impulse;
       c.impulse = p;
       problem.apply_impulse(c, dp);
     }
+  }
+
+  /// ω p_new + (1−ω) p_old, back in the cone K_μ when ω > 1 (projected SOR). Between two
+  /// impulses of the cone (ω ≤ 1) the blend stays in it; past p_new it can leave: a contact that
+  /// takes off (p_new = 0) would get −(ω−1) p_old, an attraction, and keep a tail of impulses
+  /// shrinking by (1−ω) per sweep (measured: denormal values that doubled the sweep cost).
+  template <class V, class T> static V relaxed(const V& p_new, const V& p_old, T omega, T mu) noexcept {
+    const V p = omega * p_new + (T(1) - omega) * p_old;
+    if (omega <= T(1)) return p;
+    if constexpr (std::is_arithmetic_v<V>)
+      return std::max(V(0), p);
+    else
+      return math::project_onto_cone(vec3<T>(p), mu);
   }
 
   template <class V> static V scale(const V& w, const V& r) noexcept {

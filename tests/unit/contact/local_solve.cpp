@@ -23,6 +23,11 @@ TEST_CASE("projection onto the Coulomb cone", "[contact][cone]") {
   }
   CHECK(math::project_onto_cone(vec3<double>{1, 0.1, 0}, 0.5) == vec3<double>(1, 0.1, 0));
   CHECK(math::project_onto_cone(vec3<double>{-1, 0.1, 0}, 0.5) == vec3<double>::Zero());
+  // μ = 0, the cone is the half-line r_T = 0, r_n ≥ 0: a pull on the axis projects to zero
+  // (ρ = 0 ≤ μ r_n = −0 once let it through unchanged), a push with a tangent loses the tangent.
+  CHECK(math::project_onto_cone(vec3<double>{-1, 0, 0}, 0.0) == vec3<double>::Zero());
+  CHECK(math::project_onto_cone(vec3<double>{2, 0.3, -0.4}, 0.0) == vec3<double>(2, 0, 0));
+  CHECK(math::project_onto_cone(vec3<double>{-1, 0, 0}, 0.5) == vec3<double>::Zero());
 }
 
 // The exact local solve for diagonal W: the result satisfies Signorini–Coulomb for the single
