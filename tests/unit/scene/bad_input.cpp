@@ -42,6 +42,10 @@ TEST_CASE("bad theta, friction, restitution and solver parameters are refused", 
   CHECK_THROWS_WITH(W({.contact_law = {.restitution = -0.5}}), Contains("restitution") && Contains("-0.5"));
   CHECK_THROWS_WITH(W({.solver = {.tolerance = 0}}), Contains("solver tolerance must be finite and > 0 (got 0)"));
   CHECK_THROWS_WITH(W({.solver = {.relaxation = 2.5}}), Contains("relaxation") && Contains("2.5"));
+  CHECK_THROWS_WITH(W({.contact_law = {.recovery_speed = -0.1}}),
+                    Contains("overlap recovery_speed must be finite and >= 0 (got -0.1)"));
+  CHECK_THROWS_WITH(W({.contact_law = {.recovery_speed = not_a_number}}), Contains("recovery_speed") && Contains("nan"));
+  CHECK_THROWS_WITH(W({.contact_law = {.bounce_speed = -2}}), Contains("bounce_speed must be finite and >= 0 (got -2)"));
   CHECK_THROWS_WITH(W({.gravity = {0, not_a_number, 0}}), Contains("gravity must be finite"));
   W w;
   const auto m = w.add_material({.density = 1000});

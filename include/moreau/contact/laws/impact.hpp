@@ -5,6 +5,18 @@
 //    An open contact may close within the step but never attracts or bounces (e = 0).
 //  * newton (LMGC90 RST_CLB): 0 ≤ u_n + e u_n⁻ ⊥ p_n ≥ 0 only for contacts closed at the start
 //    of the step (g ≤ 0); open ones stay out of the problem this step.
+// Neither form ever pushes an overlap out (MODEL.md §4.3): what a step lets in stays. The
+// optional overlap recovery (Chrono's "max penetration recovery speed", LMGC90's GAP_SGR_CLB
+// without its unbounded speed) asks an overlapping contact (g < 0) to separate at
+// min(−g/Δt, v_rec) at least: the bias becomes min(bias, max(g/Δt, −v_rec)). Over one
+// Moreau–Jean step that removes a fraction θ of an overlap below v_rec Δt, and the kinetic
+// energy it adds is bounded by ½ m v_rec² per contact. v_rec = 0 (the default) is the law
+// exactly as MODEL.md states it.
+// The optional bounce threshold (Chrono's "min bounce speed", Bullet's and PhysX's bounce
+// threshold) gives a contact approaching slower than v_b the inelastic form even under
+// impact::newton: a resting contact then never chatters (with e > 0 every closed contact
+// that creeps in at round-off speed is asked to bounce), while impacts faster than v_b keep
+// their restitution. v_b = 0 (the default) keeps Newton's law for every approach speed.
 #pragma once
 
 #include <algorithm>
@@ -18,15 +30,26 @@ enum class impact { inelastic, newton };
 
 namespace detail {
 /// bias of the Signorini condition; returns false when the contact is not in this step's problem.
-inline bool impact_bias(impact form, double restitution, double gap, double u_n_begin, double inv_dt,
+/// `law` is the law's parameters (form, bounce_speed, recovery_speed), `restitution` the pair's e.
+template <class LawParameters>
+inline bool impact_bias(const LawParameters& law, double restitution, double gap, double u_n_begin, double inv_dt,
                         double& bias) noexcept {
-  if (form == impact::inelastic) {
+  if (law.form == impact::inelastic || (law.bounce_speed > 0.0 && -u_n_begin < law.bounce_speed)) {
     bias = std::max(0.0, gap * inv_dt);
-    return true;
+  } else {
+    if (gap > 0.0) return false;
+    bias = restitution * std::min(u_n_begin, 0.0);
   }
-  if (gap > 0.0) return false;
-  bias = restitution * std::min(u_n_begin, 0.0);
+  if (law.recovery_speed > 0.0 && gap < 0.0) bias = std::min(bias, std::max(gap * inv_dt, -law.recovery_speed));
   return true;
+}
+
+/// Checks the impact settings every non-smooth law's parameters carry.
+template <class LawParameters> inline void check_impact_settings(const LawParameters& law, std::string_view where) {
+  require(law.recovery_speed >= 0.0 && law.recovery_speed < 1e300, where,
+          "overlap recovery_speed must be finite and >= 0", law.recovery_speed);
+  require(law.bounce_speed >= 0.0 && law.bounce_speed < 1e300, where, "bounce_speed must be finite and >= 0",
+          law.bounce_speed);
 }
 
 inline void check_restitution(double restitution, std::string_view where) {

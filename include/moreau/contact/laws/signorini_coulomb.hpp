@@ -23,6 +23,10 @@ struct signorini_coulomb {
     double friction = 0.3;         ///< Coulomb μ ≥ 0 for pairs the material table does not set [-]
     double restitution = 0.0;      ///< Newton e ∈ [0, 1] (used by impact::newton only) [-]
     impact form = impact::inelastic;  ///< IQS (gap-activated, e = 0) or Newton restitution
+    /// Largest speed at which an overlap is pushed out, 0 = never (impact.hpp) [m/s]
+    double recovery_speed = 0.0;
+    /// impact::newton: slower approaches get the inelastic form, 0 = none (impact.hpp) [m/s]
+    double bounce_speed = 0.0;
   };
   using pair_parameters = frictional_pair;
 
@@ -31,12 +35,13 @@ struct signorini_coulomb {
   }
   static void validate(const parameters& p, std::string_view where) {
     pair_defaults(p).validate(where);
+    detail::check_impact_settings(p, where);
   }
   static void validate(const pair_parameters& p, std::string_view where) { p.validate(where); }
   [[nodiscard]] static double friction_of(const pair_parameters& p) noexcept { return p.friction; }
   static bool normal_bias(const pair_parameters& pair, const parameters& p, double gap, double u_n_begin,
                           double inv_dt, double& bias) noexcept {
-    return detail::impact_bias(p.form, pair.restitution, gap, u_n_begin, inv_dt, bias);
+    return detail::impact_bias(p, pair.restitution, gap, u_n_begin, inv_dt, bias);
   }
 };
 
