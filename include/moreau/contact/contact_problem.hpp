@@ -57,6 +57,11 @@ template <class Record> struct contact_problem {
     }
   }
 
+  /// u_n = n·(v_a − v_b): the normal part of u_α alone (a sphere's spin has no normal part).
+  [[nodiscard]] MOREAU_FORCE_INLINE scalar normal_velocity(const Record& c) const noexcept {
+    return (velocity[c.a] - velocity[c.b]).dot(c.normal);
+  }
+
   /// v += M⁻¹ H_α Δp for both bodies of the contact.
   MOREAU_FORCE_INLINE void apply_impulse(const Record& c, const impulse_type& dp) const noexcept {
     if constexpr (has_tangent) {

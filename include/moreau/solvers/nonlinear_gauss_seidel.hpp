@@ -111,6 +111,16 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       const Record& c = problem.contacts[k];
       const auto u = problem.local_velocity(c);
       const auto r0 = c.impulse;
+      sum_q += double(square(problem.free_velocity[k]));
+      // Unloaded and not closing (as in sweep_once): r¹ = r⁰ = 0 adds nothing to the LMGC90
+      // sums, and the natural map is 0 (r⁰ − Π(−u − μ‖u_T‖e_N) with u_n ≥ 0 lies in the polar
+      // cone); only ‖u‖ counts.
+      if (is_zero(r0) && normal_of(u) + c.bias >= T(0)) {
+        auto u_open = u;
+        normal_of(u_open) += c.bias;
+        sum_u += double(square(u_open));
+        continue;
+      }
       const auto r1 = contact::local_solution(c, u);
       // W = diag(w_n, w_t, w_t): Wr⁰, Wr¹ from one diagonal (2 divisions).
       const auto w = contact::delassus_diagonal(c);
@@ -129,7 +139,6 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
         const T f = r0 - std::max(T(0), r0 - u_full);
         sum_f += double(f * f);
       }
-      sum_q += double(square(problem.free_velocity[k]));
       sum_r += double(square(r0));
       sum_u += double(square(u_full));
     }
@@ -223,6 +232,12 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   static void sweep_once(const contact::contact_problem<Record>& problem, T omega) {
     using impulse = typename Record::impulse_type;
     for (Record& c : problem.contacts) {
+      // An unloaded contact that is not closing stays unloaded: at p_old = 0 the one-contact
+      // solution is r = 0 iff b_n = u_n + bias ≥ 0, so Δp = 0 and the tangential velocity, the
+      // relaxation and the update can be skipped. The result is the full solve's, bit for bit
+      // up to the sign of zero; open contacts within the alert distance are a third of a
+      // settling bed's.
+      if (is_zero(c.impulse) && problem.normal_velocity(c) + c.bias >= T(0)) continue;
       impulse p = contact::local_solution(c, problem.local_velocity(c));
       if constexpr (Relaxed) {
         if constexpr (Record::has_tangent)
@@ -243,10 +258,16 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   template <class V, class T> static V relaxed(const V& p_new, const V& p_old, T omega, T mu) noexcept {
     const V p = omega * p_new + (T(1) - omega) * p_old;
     if (omega <= T(1)) return p;
-    if constexpr (std::is_arithmetic_v<V>)
+    if constexpr (std::is_arithmetic_v<V>) {
       return std::max(V(0), p);
-    else
+    } else {
+      if (p[0] >= T(0) && p[1] * p[1] + p[2] * p[2] <= mu * mu * p[0] * p[0]) return p;  // inside: no sqrt
       return math::project_onto_cone(vec3<T>(p), mu);
+    }
+  }
+
+  template <class V> static bool is_zero(const V& p) noexcept {
+    if constexpr (std::is_arithmetic_v<V>) return p == V(0); else return p[0] == 0 && p[1] == 0 && p[2] == 0;
   }
 
   template <class V> static V scale(const V& w, const V& r) noexcept {
