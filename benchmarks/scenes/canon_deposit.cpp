@@ -3,13 +3,18 @@
 // kg/m³, r ∈ [50, 100] µm, solid fraction 0.30) fall from rest under gravity into a tube of
 // radius R_c = 0.5 mm on a floor at z = 0, μ = 0.3, e = 0.5, until the kinetic energy (with
 // rotation) falls below 1e-6 of its running maximum (checked after 2 ms, cap 0.3 s).
-//   --model nscd: Signorini–Coulomb with Newton restitution, Moreau–Jean θ = 1/2, NLGS (QM/16);
+//   --model nscd: Signorini–Coulomb with Newton restitution (bounce threshold, overlap
+//     recovery), Moreau–Jean θ = 1/2 with an adaptive step, NLGS (QM/16, projected SOR);
 //   --model hertz_mindlin: Hertz–Mindlin (E = 1e7 Pa, ν = 0.3, Tsuji damping from e) with
 //     velocity Verlet at 0.1 × the Rayleigh time of the smallest sphere (≈ 4.33e-7 s).
 // One result line on stdout (the format, plus stop=ke_rule|t_cap|time_cap|error), one
-// `#` line of diagnostics on stderr. Options: --model, --dt [s], --file, --t-max [s],
-// --max-wall, --max-cpu [s] (cut the run; 0 = no cap), --tolerance, --sweeps-per-check,
-// --max-checks, --relaxation (NLGS, --model nscd).
+// `#` line of diagnostics on stderr (with the smallest and mean step). Options: --model,
+// --dt [s] (nscd: the largest step), --courant (nscd: Δt ≤ courant · r_min / max |v|, 0 = fixed
+// step), --recovery-speed, --bounce-speed [m/s], --file, --t-max [s], --max-wall, --max-cpu
+// [s] (cut the run; 0 = no cap), --tolerance, --sweeps-per-check, --max-checks, --relaxation
+// (NLGS, --model nscd), --trace k (a `# trace` line every k steps:
+// time, KE over its maximum, largest speed, and the window's contacts, sweeps, unconverged
+// steps, solver error and interpenetration).
 #include <cstdio>
 #include <exception>
 #include <limits>
@@ -33,10 +38,13 @@ constexpr double check_after = 2e-3;    // the stop rule is checked from this ti
 constexpr double energy_fraction = 1e-6;  // stop when KE < this × max KE [-]
 
 struct run_settings {
-  double dt;
+  double dt;        // the step, or its largest value when `courant` > 0 [s]
+  double courant;   // > 0: adaptive step Δt = min(dt, courant · r_min / max |v|) [-]
+  double r_min;     // smallest radius [m]
   double t_max;
   double max_wall;  // cut the run after this wall time, 0 = no cap [s]
   double max_cpu;   // cut the run after this CPU time, 0 = no cap [s]
+  int trace;        // print a `# trace` line every this many steps, 0 = none [-]
 };
 
 struct deposit_result {
@@ -48,6 +56,7 @@ struct deposit_result {
   run_totals totals{};
   double coordination = 0;  // 2 × loaded sphere–sphere contacts / N [-]
   double max_ke = 0;
+  double min_dt = std::numeric_limits<double>::infinity();
 };
 
 template <class World> void build(World& w, const bench::sphere_file& file, double tube_radius, double tube_length) {
@@ -65,9 +74,19 @@ deposit_result run(World& w, const run_settings& settings, double tube_radius, d
   const bench::loop_clock clock;
   double max_ke = 0;
   double next_progress = 30;
+  run_totals window{};  // the steps since the last trace line
   while (w.time() < settings.t_max * (1 - 1e-12)) {
     try {
-      r.totals.add(w.step(settings.dt));
+      double dt = settings.dt;
+      if (settings.courant > 0) {
+        double v_max = 0;
+        for (const auto& v : w.bodies().velocity) v_max = std::max(v_max, double(v.norm()));
+        if (v_max > 0) dt = std::min(dt, settings.courant * settings.r_min / v_max);
+      }
+      r.min_dt = std::min(r.min_dt, dt);
+      const step_report& step = w.step(dt);
+      r.totals.add(step);
+      window.add(step);
     } catch (const moreau::error& e) {  // step guard or energy monitor: report what was reached
       std::fprintf(stderr, "# step %llu refused: %s\n", static_cast<unsigned long long>(w.step_count()), e.what());
       r.stop = "error";
@@ -75,6 +94,18 @@ deposit_result run(World& w, const run_settings& settings, double tube_radius, d
     }
     const double ke = w.kinetic_energy();
     max_ke = std::max(max_ke, ke);
+    if (settings.trace > 0 && w.step_count() % std::uint64_t(settings.trace) == 0) {
+      double v_max = 0;
+      for (const auto& v : w.bodies().velocity) v_max = std::max(v_max, double(v.norm()));
+      std::fprintf(stderr,
+                   "# trace t=%.5g ke/max=%.3g v_max=%.3g contacts=%.0f sweeps=%.1f unconverged=%llu "
+                   "max_error=%.3g max_interpenetration=%.3g cpu=%.1f\n",
+                   w.time(), ke / max_ke, v_max, double(window.contact_steps) / double(window.steps),
+                   double(window.iterations) / double(window.steps),
+                   static_cast<unsigned long long>(window.unconverged_steps), window.max_solver_error,
+                   window.max_interpenetration, clock.cpu_seconds());
+      window = {};
+    }
     if (w.time() >= check_after && ke < energy_fraction * max_ke) {
       r.stop = "ke_rule";
       break;
@@ -135,18 +166,18 @@ void print(const char* model, std::size_t n, double dt, const deposit_result& r)
   std::fprintf(stderr,
                "# cpu_us_per_particle_step=%.4g mean_contacts=%.0f mean_sweeps=%.2f unconverged_steps=%llu "
                "max_solver_error=%.3g max_interpenetration_run=%.4g coordination=%.3f detection_share=%.3f "
-               "solve_share=%.3f max_ke_j=%.4g\n",
+               "solve_share=%.3f max_ke_j=%.4g dt_min=%.4g dt_mean=%.4g\n",
                1e6 * r.cpu / (double(r.steps) * double(n)), t.steps ? double(t.contact_steps) / double(t.steps) : 0.0,
                t.steps ? double(t.iterations) / double(t.steps) : 0.0, static_cast<unsigned long long>(t.unconverged_steps),
                t.max_solver_error, t.max_interpenetration, r.coordination, phases > 0 ? t.detection_seconds / phases : 0.0,
-               phases > 0 ? t.solve_seconds / phases : 0.0, r.max_ke);
+               phases > 0 ? t.solve_seconds / phases : 0.0, r.max_ke, r.min_dt, r.t_end / double(std::max<std::uint64_t>(r.steps, 1)));
 }
 
 }  // namespace
 
 int main(int argc, char** argv) try {
   const bench::options opt(argc, argv);
-  opt.only({"model", "dt", "file", "t-max", "max-wall", "max-cpu", "tolerance", "sweeps-per-check", "max-checks", "relaxation", "threads"});
+  opt.only({"model", "dt", "file", "t-max", "max-wall", "max-cpu", "tolerance", "sweeps-per-check", "max-checks", "relaxation", "threads", "trace", "courant", "recovery-speed", "bounce-speed"});
   if (opt.number("threads", 1) != 1) throw std::runtime_error("--threads: this engine steps on one thread");
   const std::string model = opt.text("model", "nscd");
   const auto file = bench::read_sphere_file(opt.text("file", (bench::scenes_folder() / "loose_cloud_5000.txt").string()));
@@ -158,21 +189,37 @@ int main(int argc, char** argv) try {
     r_sum += s.radius;
   }
   const double mean_radius = r_sum / double(file.spheres.size());
-  run_settings settings{0, opt.number("t-max", 0.3), opt.number("max-wall", 0), opt.number("max-cpu", 0)};
+  run_settings settings{.dt = 0,
+                        .courant = 0,
+                        .r_min = r_min,
+                        .t_max = opt.number("t-max", 0.3),
+                        .max_wall = opt.number("max-wall", 0),
+                        .max_cpu = opt.number("max-cpu", 0),
+                        .trace = int(opt.number("trace", 0))};
 
   if (model == "nscd") {
-    // Δt = 1e-5 s: the Newton law has no position correction, so an impact leaves an overlap of
-    // at most |u_n| Δt; landing speeds reach ~0.6 m/s (6 µm ≈ 8 % of r_mean at worst, ~3 %
-    // measured). A smaller step is what the 1 % overlap target needs, but NLGS cost per step
-    // does not fall with Δt in this deep bed (benchmarks/README.md).
-    settings.dt = opt.number("dt", 1e-5);
-    // QM/16 at 1e-3 with at most 191 sweeps (a check after 1, then every 10), ω = 1.6:
-    // at 1e-4 a 200-layer bed under continual impacts needs > 1000 sweeps per step; ω = 1.6
-    // cut the unconverged steps from 74 % to 18 % on a test state (benchmarks/README.md).
+    // Adaptive step Δt = min(1e-4 s, 0.45 r_min / max |v|): a sphere moves at most 0.45 of
+    // the smallest radius per step (the step guard refuses 0.5). The collapse runs at
+    // 3e-5–1e-4 s, the bed at rest at 1e-4 s. A larger cap (2e-4, 4e-4 s) never meets the KE
+    // rule by t = 0.3 s (KE/max stays near 1e-5) and leaves 1.6–5 % overlaps; a cap of 5e-5 s
+    // meets it at t = 0.122 s in 48 s (benchmarks/README.md).
+    settings.dt = opt.number("dt", 1e-4);
+    settings.courant = opt.number("courant", 0.45);
+    // Newton's law with e = 0.5 (the scene's), and two of its impact settings (impact.hpp):
+    // * bounce threshold 0.05 m/s: slower approaches are inelastic. Without it every closed
+    //   contact of the bed at rest is asked to bounce whatever its speed and the bed never
+    //   settles (KE/max stalled at 2e-5, 45 % of the steps at the sweep cap);
+    // * overlap recovery at 1e-3 m/s: Moreau–Jean never pushes an overlap out, and at
+    //   these steps an impact lets in up to (1 − e/2)|u_n|Δt (30 % of r_min at the worst);
+    //   at 1e-3 m/s a 1 µm overlap goes in ~20 steps of 1e-4 s, adding ½ m v_rec² at most.
+    // NLGS (projected SOR, ω = 1.6): QM/16 at 1e-2, a check after 1 sweep then every 10, at
+    // most 191 sweeps. At 2e-2 the KE rule is never met (KE/max ≈ 1e-5 at t = 0.3 s).
     world<nscd_config> w{{.gravity = {0, 0, -9.81},
-                          .contact_law = {.friction = friction, .restitution = restitution, .form = contact::impact::newton},
+                          .contact_law = {.friction = friction, .restitution = restitution, .form = contact::impact::newton,
+                                          .recovery_speed = opt.number("recovery-speed", 1e-3),
+                                          .bounce_speed = opt.number("bounce-speed", 0.05)},
                           .integrator = {.theta = 0.5},
-                          .solver = {.tolerance = opt.number("tolerance", 1e-3),
+                          .solver = {.tolerance = opt.number("tolerance", 1e-2),
                                      .sweeps_per_check = int(opt.number("sweeps-per-check", 10)),
                                      .max_checks = int(opt.number("max-checks", 20)),
                                      .relaxation = opt.number("relaxation", 1.6)}}};
