@@ -5,7 +5,7 @@
 # and the canon deposit with both models. Result lines go to stdout, diagnostics (`#`) to stderr.
 #   cmake --preset bench && cmake --build --preset bench --target canon_deposit jet_impact
 #   benchmarks/scenes/run_scenes.sh [build/bench/benchmarks] [NSCD deposit CPU cap, s] [Hertz deposit CPU cap, s]
-# (caps: 0 = run to the stop rule; the README's figures used 500 and 400).
+# (caps: 0 = run to the stop rule; both deposits now meet it: NSCD in ≈ 38 s, Hertz in ≈ 223 s).
 # One run at a time: the figures are single-core timings.
 set -e
 bin=${1:-build/bench/benchmarks}
