@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "support.hpp"
+#include "pile_support.hpp"
 
 using namespace moreau;
 
@@ -117,4 +117,36 @@ TEST_CASE("bounce threshold 0 keeps Newton's law at every speed", "[nscd][impact
   auto w = sphere_on_floor<defaults<double>>({.restitution = 0.5, .form = contact::impact::newton}, {0, 0, 0}, 0.0, -0.05);
   w.step(dt);
   CHECK(w.bodies().velocity[0].z() == Approx(0.025).epsilon(1e-12));
+}
+
+// A pile of 300 beads dropped from a lattice with Newton's law at e = 0.5 (the canon deposit's
+// law, at test size): with the bounce threshold (0.05 m/s) and overlap recovery (1e-3 m/s) it
+// settles in 0.3 s with its largest overlap below 1e-4 of the smallest radius (measured
+// 1.5e-5; without both settings the impacts leave 4.5e-2 for good), the floor carries the
+// weight, and what still moves is a rattler rolling on the floor (KE/max 7e-6; rolling is free,
+// there is no rolling resistance).
+TEST_CASE("Newton pile with bounce threshold and recovery settles without overlaps", "[nscd][impact][recovery]") {
+  world<defaults<double>> w{{.contact_law = {.friction = 0.3,
+                                             .restitution = 0.5,
+                                             .form = contact::impact::newton,
+                                             .recovery_speed = 1e-3,
+                                             .bounce_speed = 0.05},
+                             .solver = {.tolerance = 1e-3, .sweeps_per_check = 10, .max_checks = 100}}};
+  const test::pile_geometry geometry{};
+  const auto floor = test::build_pile(w, 300, geometry);
+  double max_ke = 0;
+  for (int k = 0; k < 1500; ++k) {
+    w.step(2e-4);
+    max_ke = std::max(max_ke, w.kinetic_energy());
+  }
+  double overlap = 0;
+  const auto& b = w.bodies();
+  for (std::size_t i = 0; i < w.body_count(); ++i) {
+    overlap = std::max(overlap, b.shape[i].radius - b.position[i].z());
+    for (std::size_t j = i + 1; j < w.body_count(); ++j)
+      overlap = std::max(overlap, b.shape[i].radius + b.shape[j].radius - (b.position[i] - b.position[j]).norm());
+  }
+  CHECK(overlap < 1e-4 * geometry.r_min);
+  CHECK(w.kinetic_energy() < 1e-5 * max_ke);
+  CHECK(w.wall_reaction(floor).z() == Approx(test::total_mass(w) * test::g).epsilon(1e-3));
 }
