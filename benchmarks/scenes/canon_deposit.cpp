@@ -67,6 +67,12 @@ template <class World> void build(World& w, const bench::sphere_file& file, doub
   for (const auto& s : file.spheres) w.add_body({s.radius}, {.position = {s.x, s.y, s.z}, .material = glass});
 }
 
+template <class World> double largest_speed(const World& w) {
+  double v_max = 0;
+  for (const auto& v : w.bodies().velocity) v_max = std::max(v_max, double(v.norm()));
+  return v_max;
+}
+
 template <class World>
 deposit_result run(World& w, const run_settings& settings, double tube_radius, double mean_radius) {
   deposit_result r;
@@ -79,8 +85,7 @@ deposit_result run(World& w, const run_settings& settings, double tube_radius, d
     try {
       double dt = settings.dt;
       if (settings.courant > 0) {
-        double v_max = 0;
-        for (const auto& v : w.bodies().velocity) v_max = std::max(v_max, double(v.norm()));
+        const double v_max = largest_speed(w);
         if (v_max > 0) dt = std::min(dt, settings.courant * settings.r_min / v_max);
       }
       r.min_dt = std::min(r.min_dt, dt);
@@ -95,12 +100,10 @@ deposit_result run(World& w, const run_settings& settings, double tube_radius, d
     const double ke = w.kinetic_energy();
     max_ke = std::max(max_ke, ke);
     if (settings.trace > 0 && w.step_count() % std::uint64_t(settings.trace) == 0) {
-      double v_max = 0;
-      for (const auto& v : w.bodies().velocity) v_max = std::max(v_max, double(v.norm()));
       std::fprintf(stderr,
                    "# trace t=%.5g ke/max=%.3g v_max=%.3g contacts=%.0f sweeps=%.1f unconverged=%llu "
                    "max_error=%.3g max_interpenetration=%.3g cpu=%.1f\n",
-                   w.time(), ke / max_ke, v_max, double(window.contact_steps) / double(window.steps),
+                   w.time(), ke / max_ke, largest_speed(w), double(window.contact_steps) / double(window.steps),
                    double(window.iterations) / double(window.steps),
                    static_cast<unsigned long long>(window.unconverged_steps), window.max_solver_error,
                    window.max_interpenetration, clock.cpu_seconds());
