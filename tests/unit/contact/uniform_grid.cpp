@@ -63,3 +63,25 @@ TEST_CASE("uniform_grid handles an empty set and a single body", "[contact][broa
   grid.for_each_candidate_pair([&](std::uint32_t, std::uint32_t) { ++calls; });
   CHECK(calls == 0);
 }
+
+// The query keeps per-bucket cursors; a second query after the same rebuild must not find
+// them used up: same pairs, same order (the contact order, and so every result, depends on it).
+TEST_CASE("uniform_grid repeats its candidate sequence on a second query", "[contact][broad_phase]") {
+  split_mix64 rng(7);
+  const std::size_t n = 2000;
+  std::vector<vec3<double>> x(n);
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = {0.01 * rng.uniform(), 0.01 * rng.uniform(), 0.01 * rng.uniform()};
+    r[i] = 2e-4 * (1.0 + rng.uniform());
+  }
+  contact::uniform_grid grid;
+  grid.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), 0.0);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> first, second;
+  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) { first.emplace_back(i, j); });
+  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) { second.emplace_back(i, j); });
+  CHECK(first.size() > 10 * n);
+  CHECK(first == second);
+  CHECK(std::is_sorted(first.begin(), first.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; }));  // i ascending
+}

@@ -7,7 +7,8 @@
 // coordinates, table of 2^k ≥ 2N buckets) → counting sort of bodies by bucket (O(N), arrays
 // reused, no allocation once warmed up). A query visits the 27 neighbour cells of body i,
 // skips buckets already visited (two cells may share a bucket: a per-bucket stamp makes the
-// test O(1)), and reports j > i. Hash collisions only add candidates, never lose one.
+// test O(1)), and reports j > i; the next body of the same cell reuses the list of visited
+// buckets. Hash collisions only add candidates, never lose one.
 #pragma once
 
 #include <algorithm>
@@ -62,23 +63,48 @@ class uniform_grid {
     for (std::size_t i = 0; i < n; ++i) sorted_[fill_[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  /// fn(i, j) for every candidate pair, i < j; each pair once.
+  /// fn(i, j) for every candidate pair, i < j; each pair once. Bodies i ascending; for each,
+  /// the buckets of its 27 neighbour cells in (dx, dy, dz) order, each bucket's bodies j > i
+  /// ascending.
   template <class Fn> void for_each_candidate_pair(Fn&& fn) const {
     const std::size_t n = cell_.size();
+    cursor_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
+    // Non-empty buckets around the current cell, first visit kept. Bodies of one cell share it,
+    // and the spatial numbering (world::sort_bodies_spatially) makes them consecutive.
+    std::array<std::uint32_t, 27> visit{};
+    std::size_t visits = 0;
+    bool have_cell = false;
+    std::array<std::int64_t, 3> current{};
     for (std::size_t i = 0; i < n; ++i) {
       const auto& c = cell_[i];
-      const std::uint32_t stamp = ++query_;
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            const std::uint32_t b = bucket({c[0] + dx, c[1] + dy, c[2] + dz});
-            if (stamp_[b] == stamp) continue;
-            stamp_[b] = stamp;
-            for (std::uint32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
-              const std::uint32_t j = sorted_[k];
-              if (j > i) fn(static_cast<std::uint32_t>(i), j);
+      if (!have_cell || c != current) {
+        have_cell = true;
+        current = c;
+        visits = 0;
+        const std::uint32_t stamp = ++query_;
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              const std::uint32_t b = bucket({c[0] + dx, c[1] + dy, c[2] + dz});
+              if (stamp_[b] == stamp) continue;
+              stamp_[b] = stamp;
+              if (bucket_start_[b] != bucket_start_[b + 1]) visit[visits++] = b;
             }
-          }
+      }
+      // A bucket lists its bodies in ascending order and i only grows, so its entries j ≤ i
+      // are a prefix that a cursor skips once for the whole query, not once per visit: this
+      // halves the entries read. Broad + narrow phase per body on the bench_step layers, before
+      // → after: 977 → 728 ns at 1e3, 1 011 → 676 at 1e4, 1 343 → 901 at 1e5 bodies; the
+      // same pairs in the same order (benchmarks/README.md).
+      const auto ii = static_cast<std::uint32_t>(i);
+      for (std::size_t v = 0; v < visits; ++v) {
+        const std::uint32_t b = visit[v];
+        const std::uint32_t end = bucket_start_[b + 1];
+        std::uint32_t k = cursor_[b];
+        while (k < end && sorted_[k] <= ii) ++k;
+        cursor_[b] = k;
+        for (; k < end; ++k) fn(ii, sorted_[k]);
+      }
     }
   }
 
@@ -105,9 +131,11 @@ class uniform_grid {
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> fill_;
   std::vector<std::uint32_t> sorted_;
-  // Visit marks of the current query (mutable: a const query only touches this scratch).
+  // Scratch of the current query (mutable: a const query only touches it): visit marks, and
+  // per bucket the first entry not yet passed by i.
   mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t query_ = 0;
+  mutable std::vector<std::uint32_t> cursor_;
 };
 
 static_assert(BroadPhase<uniform_grid>);
