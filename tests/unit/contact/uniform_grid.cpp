@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <set>
 #include <utility>
 #include <vector>
@@ -84,4 +86,51 @@ TEST_CASE("uniform_grid repeats its candidate sequence on a second query", "[con
   CHECK(first == second);
   CHECK(std::is_sorted(first.begin(), first.end(),
                        [](const auto& a, const auto& b) { return a.first < b.first; }));  // i ascending
+}
+
+// Numbered cell by cell (as world::sort_bodies_spatially leaves them), consecutive bodies share
+// a cell and the query reuses its bucket list: still a superset, each pair once.
+TEST_CASE("uniform_grid candidates stay a superset when bodies are numbered cell by cell", "[contact][broad_phase]") {
+  split_mix64 rng(11);
+  const std::size_t n = 1500;
+  std::vector<vec3<double>> x(n);
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = {0.004 * rng.uniform(), 0.004 * rng.uniform(), 0.004 * rng.uniform()};
+    r[i] = 1e-4 * (1.0 + 3.0 * rng.uniform());
+  }
+  const double cell = 2 * 4e-4 + 1e-5;  // ≥ the grid's cell: coarser groups, still contiguous runs
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  const auto key = [&](std::size_t i) {
+    return std::array<long, 3>{long(std::floor(x[i].x() / cell)), long(std::floor(x[i].y() / cell)),
+                               long(std::floor(x[i].z() / cell))};
+  };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  std::vector<vec3<double>> xs(n);
+  std::vector<double> rs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    xs[i] = x[order[i]];
+    rs[i] = r[order[i]];
+  }
+  contact::uniform_grid grid;
+  grid.rebuild(std::span<const vec3<double>>(xs), std::span<const double>(rs), 1e-5);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> candidates;
+  std::size_t reported = 0;
+  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+    REQUIRE(i < j);
+    candidates.insert({i, j});
+    ++reported;
+  });
+  CHECK(reported == candidates.size());
+  std::size_t touching = 0, missed = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      if ((xs[i] - xs[j]).norm() <= rs[i] + rs[j] + 1e-5) {
+        ++touching;
+        missed += candidates.count({i, j}) == 0;
+      }
+  CAPTURE(touching, candidates.size());
+  CHECK(touching > 1000);
+  CHECK(missed == 0);
 }
