@@ -13,6 +13,50 @@
 
 using namespace moreau;
 
+namespace {
+
+struct cloud {
+  std::vector<vec3<double>> x;
+  std::vector<double> r;
+};
+
+// n spheres, centres uniform in the box [lo, lo + extent]³, radii uniform in [r_min, 4 r_min]
+// (diameter ratio 4).
+cloud random_cloud(split_mix64& rng, std::size_t n, double extent, const vec3<double>& lo, double r_min) {
+  cloud c{std::vector<vec3<double>>(n), std::vector<double>(n)};
+  for (std::size_t i = 0; i < n; ++i) {
+    c.x[i] = lo + extent * vec3<double>{rng.uniform(), rng.uniform(), rng.uniform()};
+    c.r[i] = r_min * (1.0 + 3.0 * rng.uniform());
+  }
+  return c;
+}
+
+// Rebuilds the grid on the cloud and checks its candidates against all N(N−1)/2 pairs: every
+// pair within the alert distance is a candidate, each candidate once. Returns the touching pairs.
+std::size_t check_superset(contact::uniform_grid& grid, const cloud& c, double alert) {
+  grid.rebuild(std::span<const vec3<double>>(c.x), std::span<const double>(c.r), alert);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> candidates;
+  std::size_t reported = 0;
+  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+    REQUIRE(i < j);
+    candidates.insert({i, j});
+    ++reported;
+  });
+  CHECK(reported == candidates.size());  // each candidate once
+  std::size_t touching = 0, missed = 0;
+  for (std::uint32_t i = 0; i < c.x.size(); ++i)
+    for (std::uint32_t j = i + 1; j < c.x.size(); ++j)
+      if ((c.x[i] - c.x[j]).norm() <= c.r[i] + c.r[j] + alert) {
+        ++touching;
+        missed += candidates.count({i, j}) == 0;
+      }
+  CAPTURE(alert, touching, candidates.size());
+  CHECK(missed == 0);
+  return touching;
+}
+
+}  // namespace
+
 // The broad phase may report extra pairs but must never miss one whose bounding spheres
 // come within the alert distance: checked against all N(N−1)/2 pairs on random
 // polydisperse clouds (diameter ratio 4), dense and sparse, with negative coordinates.
@@ -21,31 +65,9 @@ TEST_CASE("uniform_grid candidates are a superset of the touching pairs", "[cont
   contact::uniform_grid grid;
   for (const double extent : {0.004, 0.02, 0.2}) {
     for (const double alert : {0.0, 1e-4}) {
-      const std::size_t n = 1500;
-      std::vector<vec3<double>> x(n);
-      std::vector<double> r(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        x[i] = {extent * (rng.uniform() - 0.5), extent * (rng.uniform() - 0.5), extent * (rng.uniform() - 0.3)};
-        r[i] = 1e-4 * (1.0 + 3.0 * rng.uniform());  // diameters in [0.2, 0.8] mm: ratio 4
-      }
-      grid.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), alert);
-      std::set<std::pair<std::uint32_t, std::uint32_t>> candidates;
-      std::size_t reported = 0;
-      grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-        REQUIRE(i < j);
-        candidates.insert({i, j});
-        ++reported;
-      });
-      CHECK(reported == candidates.size());  // each candidate once
-      std::size_t touching = 0, missed = 0;
-      for (std::uint32_t i = 0; i < n; ++i)
-        for (std::uint32_t j = i + 1; j < n; ++j)
-          if ((x[i] - x[j]).norm() <= r[i] + r[j] + alert) {
-            ++touching;
-            missed += candidates.count({i, j}) == 0;
-          }
-      CAPTURE(extent, alert, touching, candidates.size());
-      CHECK(missed == 0);
+      const cloud c = random_cloud(rng, 1500, extent, {-0.5 * extent, -0.5 * extent, -0.3 * extent}, 1e-4);
+      CAPTURE(extent);
+      const std::size_t touching = check_superset(grid, c, alert);
       if (extent == 0.004) CHECK(touching > 1000);  // the dense cloud really has contacts
     }
   }
@@ -71,14 +93,9 @@ TEST_CASE("uniform_grid handles an empty set and a single body", "[contact][broa
 TEST_CASE("uniform_grid repeats its candidate sequence on a second query", "[contact][broad_phase]") {
   split_mix64 rng(7);
   const std::size_t n = 2000;
-  std::vector<vec3<double>> x(n);
-  std::vector<double> r(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = {0.01 * rng.uniform(), 0.01 * rng.uniform(), 0.01 * rng.uniform()};
-    r[i] = 2e-4 * (1.0 + rng.uniform());
-  }
+  const cloud c = random_cloud(rng, n, 0.01, vec3<double>::Zero(), 2e-4);
   contact::uniform_grid grid;
-  grid.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), 0.0);
+  grid.rebuild(std::span<const vec3<double>>(c.x), std::span<const double>(c.r), 0.0);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> first, second;
   grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) { first.emplace_back(i, j); });
   grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) { second.emplace_back(i, j); });
@@ -93,44 +110,20 @@ TEST_CASE("uniform_grid repeats its candidate sequence on a second query", "[con
 TEST_CASE("uniform_grid candidates stay a superset when bodies are numbered cell by cell", "[contact][broad_phase]") {
   split_mix64 rng(11);
   const std::size_t n = 1500;
-  std::vector<vec3<double>> x(n);
-  std::vector<double> r(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = {0.004 * rng.uniform(), 0.004 * rng.uniform(), 0.004 * rng.uniform()};
-    r[i] = 1e-4 * (1.0 + 3.0 * rng.uniform());
-  }
+  const cloud c = random_cloud(rng, n, 0.004, vec3<double>::Zero(), 1e-4);
   const double cell = 2 * 4e-4 + 1e-5;  // ≥ the grid's cell: coarser groups, still contiguous runs
+  const auto key = [&](std::size_t i) {
+    return std::array<long, 3>{long(std::floor(c.x[i].x() / cell)), long(std::floor(c.x[i].y() / cell)),
+                               long(std::floor(c.x[i].z() / cell))};
+  };
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  const auto key = [&](std::size_t i) {
-    return std::array<long, 3>{long(std::floor(x[i].x() / cell)), long(std::floor(x[i].y() / cell)),
-                               long(std::floor(x[i].z() / cell))};
-  };
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
-  std::vector<vec3<double>> xs(n);
-  std::vector<double> rs(n);
+  cloud sorted{std::vector<vec3<double>>(n), std::vector<double>(n)};
   for (std::size_t i = 0; i < n; ++i) {
-    xs[i] = x[order[i]];
-    rs[i] = r[order[i]];
+    sorted.x[i] = c.x[order[i]];
+    sorted.r[i] = c.r[order[i]];
   }
   contact::uniform_grid grid;
-  grid.rebuild(std::span<const vec3<double>>(xs), std::span<const double>(rs), 1e-5);
-  std::set<std::pair<std::uint32_t, std::uint32_t>> candidates;
-  std::size_t reported = 0;
-  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-    REQUIRE(i < j);
-    candidates.insert({i, j});
-    ++reported;
-  });
-  CHECK(reported == candidates.size());
-  std::size_t touching = 0, missed = 0;
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t j = i + 1; j < n; ++j)
-      if ((xs[i] - xs[j]).norm() <= rs[i] + rs[j] + 1e-5) {
-        ++touching;
-        missed += candidates.count({i, j}) == 0;
-      }
-  CAPTURE(touching, candidates.size());
-  CHECK(touching > 1000);
-  CHECK(missed == 0);
+  CHECK(check_superset(grid, sorted, 1e-5) > 1000);
 }

@@ -59,8 +59,8 @@ class uniform_grid {
       ++bucket_start_[bucket_of_[i] + 1];
     }
     for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
-    fill_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted_[fill_[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
+    cursor_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // here the fill position of each bucket
+    for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   /// fn(i, j) for every candidate pair, i < j; each pair once. Bodies i ascending; for each,
@@ -129,10 +129,9 @@ class uniform_grid {
   std::vector<std::array<std::int64_t, 3>> cell_;
   std::vector<std::uint32_t> bucket_of_;
   std::vector<std::uint32_t> bucket_start_;
-  std::vector<std::uint32_t> fill_;
   std::vector<std::uint32_t> sorted_;
-  // Scratch of the current query (mutable: a const query only touches it): visit marks, and
-  // per bucket the first entry not yet passed by i.
+  // Scratch (mutable: a const query only touches it): visit marks, and per bucket the first
+  // entry not yet passed by i (the counting sort's fill position during rebuild).
   mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t query_ = 0;
   mutable std::vector<std::uint32_t> cursor_;
