@@ -13,8 +13,9 @@
 // solve=to_tolerance: QM/16 1e-4, a check every 10 sweeps; solve=one_sweep: the same steps with
 // one sweep and one check each, so the same work per step whatever N (the O(N) test), and how
 // often QM/16 held after that sweep (held_after_one_sweep) with its two parts, Quad and
-// Maxm/16.666, over the tolerance. unconverged_settle_steps counts the last 50 settling steps
-// that hit their sweep cap.
+// Maxm/16.666, over the tolerance; quad_held_after_one_sweep is how often LMGC90's lax norm
+// 'Quad' alone held (where it is 1, a solve to Quad at that tolerance is the one-sweep line).
+// unconverged_settle_steps counts the last 50 settling steps that hit their sweep cap.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
         }
         moreau::run_totals t;
         double quad_sum = 0, maxm_sum = 0;
-        int held = 0;
+        int held = 0, quad_held = 0;
         moreau::bench::settle_quenched(w, steps, dt, [&](const moreau::step_report& s) {
           t.add(s);
           const auto& m = s.solver.measures;
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
           maxm_sum += std::max(m.maxm_dv, m.maxm_dvr) / moreau::solvers::criteria::qm16::max_factor /
                       to_tolerance.tolerance;
           held += moreau::solvers::criteria::qm16::converged(m, to_tolerance.tolerance) ? 1 : 0;
+          quad_held += moreau::solvers::criteria::quad::converged(m, to_tolerance.tolerance) ? 1 : 0;
         });
         solver = to_tolerance;
         const double total = t.detection_seconds + t.free_velocity_seconds + t.solve_seconds + t.update_seconds;
@@ -78,8 +80,9 @@ int main(int argc, char** argv) {
                     (t.solve_seconds - t.check_seconds) * 1e9 / (double(t.iterations) * double(w.body_count())), steps,
                     unconverged_settle);
         if (one_sweep)
-          std::printf(" held_after_one_sweep=%.3f mean_quad_over_tol=%.3f mean_maxm16_over_tol=%.3f", held / double(steps),
-                      quad_sum / steps, maxm_sum / steps);
+          std::printf(" held_after_one_sweep=%.3f quad_held_after_one_sweep=%.3f mean_quad_over_tol=%.3f "
+                      "mean_maxm16_over_tol=%.3f",
+                      held / double(steps), quad_held / double(steps), quad_sum / steps, maxm_sum / steps);
         std::printf("\n");
         std::fflush(stdout);
       }

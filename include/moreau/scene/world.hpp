@@ -446,7 +446,6 @@ template <class Config> class world {
     report_.solve_seconds = seconds_since(t_solve);
 
     const auto t_update = clock::now();
-    measure_interpenetration(problem, dt, theta);
     integrator_type::update_positions(predicted_, velocity_.data(), dt, theta, bodies_.position);
     std::copy_n(velocity_.begin(), bodies_.size(), bodies_.velocity.begin());
     if constexpr (has_rotation) {
@@ -456,7 +455,7 @@ template <class Config> class world {
         integrator_type::update_orientations(bodies_.orientation, bodies_.angular_velocity,
                                              bodies_.angular_velocity.data(), dt, theta);
     }
-    remember_contacts();
+    measure_interpenetration_and_remember(problem, dt, theta);
     last_dt_ = dt;
     report_.bodies = bodies_.size();
     report_.contacts = records_.size();
@@ -556,10 +555,13 @@ template <class Config> class world {
       for (std::size_t i = 0; i < n; ++i) velocity_[i] = bodies_.velocity[i] + dv;
     }
     velocity_[n].setZero();
+    // assemble() applies the warm start while it computes q from these free values.
+    free_body_velocity_.assign(velocity_.begin(), velocity_.end());
     if constexpr (record_type::has_levers) {
       spin_.resize(n + 1);
       std::copy_n(bodies_.angular_velocity.begin(), n, spin_.begin());
       spin_[n].setZero();
+      free_spin_.assign(spin_.begin(), spin_.end());
     }
   }
 
@@ -571,8 +573,16 @@ template <class Config> class world {
     records_.clear();
     info_.clear();
     free_local_.clear();
+    // Two views of the bodies: `free_view` (the velocities before any impulse) gives q_α, and
+    // `problem` (the accumulators) takes each warm-start impulse as its record is made, in
+    // record order: the same sums as a separate pass over the records, bit for bit, without
+    // reading them again (at 1e5 bodies that pass was 1e6 cache lines from memory a step).
     contact::contact_problem<record_type> problem{records_, free_local_, velocity_, {}};
-    if constexpr (record_type::has_levers) problem.spin = spin_;
+    contact::contact_problem<record_type> free_view{records_, free_local_, free_body_velocity_, {}};
+    if constexpr (record_type::has_levers) {
+      problem.spin = spin_;
+      free_view.spin = free_spin_;
+    }
     for (const detected_contact& d : detected_) {
       const bool is_wall = (d.partner & wall_bit) != 0;
       const std::uint32_t a = d.a;
@@ -620,28 +630,30 @@ template <class Config> class world {
       records_.push_back(c);
       const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);
       info_.push_back({a, d.partner, g.gap, r_local});
-      // q_α = H_αᵀ v_free + bias e_N, evaluated before any impulse is applied.
-      impulse_type q = problem.local_velocity(c);
+      // q_α = H_αᵀ v_free + bias e_N, from the velocities before any impulse.
+      impulse_type q = free_view.local_velocity(c);
       if constexpr (record_type::has_tangent) q[0] += c.bias; else q += c.bias;
       free_local_.push_back(q);
+      problem.apply_impulse(c, c.impulse);  // warm start into the accumulators
     }
-    // Warm start: push the previous impulses into the accumulators.
-    problem.contacts = records_;
-    problem.free_velocity = free_local_;
-    for (const record_type& c : records_) problem.apply_impulse(c, c.impulse);
   }
 
-  // g_end ≈ g_m + θΔt u_n,i+1: the first-order gap at the end of the step.
-  template <class Problem> void measure_interpenetration(const Problem& problem, scalar dt, scalar theta) {
+  // One pass over the solved records, which at 1e5 contacts (63 MB) no longer sit in cache:
+  // the interpenetration g_end ≈ g_m + θΔt u_n,i+1 (the first-order gap at the end of the
+  // step) into the report, and each contact's memory for the next step (as remember_contacts).
+  template <class Problem> void measure_interpenetration_and_remember(const Problem& problem, scalar dt, scalar theta) {
     double max_ratio = 0, sum_ratio = 0;
+    previous_.resize(records_.size());
     for (std::size_t k = 0; k < records_.size(); ++k) {
-      const auto u = problem.local_velocity(records_[k]);
-      scalar u_n;
-      if constexpr (record_type::has_tangent) u_n = u[0]; else u_n = u;
-      const scalar g_end = info_[k].gap + theta * dt * u_n;
+      const record_type& c = records_[k];
+      const scalar g_end = info_[k].gap + theta * dt * problem.normal_velocity(c);
       const double ratio = double(std::max(scalar(0), -g_end) / info_[k].local_radius);
       max_ratio = std::max(max_ratio, ratio);
       sum_ratio += ratio;
+      previous_[k].a = info_[k].a;
+      previous_[k].partner = info_[k].partner;
+      previous_[k].memory.impulse = c.impulse;
+      if constexpr (record_type::has_tangent) previous_[k].memory.t = c.tangent.t;
     }
     report_.max_interpenetration = max_ratio;
     report_.mean_interpenetration = records_.empty() ? 0.0 : sum_ratio / double(records_.size());
@@ -838,6 +850,8 @@ template <class Config> class world {
   std::vector<impulse_type> free_local_;
   std::vector<vec3<scalar>> velocity_;
   std::vector<vec3<scalar>> spin_;
+  std::vector<vec3<scalar>> free_body_velocity_;  // velocity_ and spin_ before the warm start
+  std::vector<vec3<scalar>> free_spin_;
   std::vector<previous_contact> previous_;
   std::vector<std::uint32_t> previous_start_;
   std::vector<std::uint32_t> previous_sorted_;
