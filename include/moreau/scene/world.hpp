@@ -640,7 +640,7 @@ template <class Config> class world {
 
   // One pass over the solved records, which at 1e5 contacts (63 MB) no longer sit in cache:
   // the interpenetration g_end ≈ g_m + θΔt u_n,i+1 (the first-order gap at the end of the
-  // step) into the report, and each contact's memory for the next step (as remember_contacts).
+  // step) into the report, and each contact's memory for the next step.
   template <class Problem> void measure_interpenetration_and_remember(const Problem& problem, scalar dt, scalar theta) {
     double max_ratio = 0, sum_ratio = 0;
     previous_.resize(records_.size());
@@ -650,10 +650,7 @@ template <class Config> class world {
       const double ratio = double(std::max(scalar(0), -g_end) / info_[k].local_radius);
       max_ratio = std::max(max_ratio, ratio);
       sum_ratio += ratio;
-      previous_[k].a = info_[k].a;
-      previous_[k].partner = info_[k].partner;
-      previous_[k].memory.impulse = c.impulse;
-      if constexpr (record_type::has_tangent) previous_[k].memory.t = c.tangent.t;
+      remember_contact(k);
     }
     report_.max_interpenetration = max_ratio;
     report_.mean_interpenetration = records_.empty() ? 0.0 : sum_ratio / double(records_.size());
@@ -818,15 +815,16 @@ template <class Config> class world {
 
   void remember_contacts() {
     previous_.resize(records_.size());
-    for (std::size_t k = 0; k < records_.size(); ++k) {
-      previous_[k].a = info_[k].a;
-      previous_[k].partner = info_[k].partner;
-      if constexpr (is_compliant) {
-        previous_[k].memory.tangential_history = records_[k].tangential_history;
-      } else {
-        previous_[k].memory.impulse = records_[k].impulse;
-        if constexpr (record_type::has_tangent) previous_[k].memory.t = records_[k].tangent.t;
-      }
+    for (std::size_t k = 0; k < records_.size(); ++k) remember_contact(k);
+  }
+  void remember_contact(std::size_t k) {
+    previous_[k].a = info_[k].a;
+    previous_[k].partner = info_[k].partner;
+    if constexpr (is_compliant) {
+      previous_[k].memory.tangential_history = records_[k].tangential_history;
+    } else {
+      previous_[k].memory.impulse = records_[k].impulse;
+      if constexpr (record_type::has_tangent) previous_[k].memory.t = records_[k].tangent.t;
     }
   }
 
