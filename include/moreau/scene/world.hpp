@@ -577,8 +577,9 @@ template <class Config> class world {
     // `problem` (the accumulators) takes each warm-start impulse as its record is made, in
     // record order: the same sums as a separate pass over the records, bit for bit, without
     // reading them again (at 1e5 bodies that pass was 1e6 cache lines from memory a step).
-    contact::contact_problem<record_type> problem{records_, free_local_, velocity_, {}};
-    contact::contact_problem<record_type> free_view{records_, free_local_, free_body_velocity_, {}};
+    // Only their body spans are used here (records_ grows below): no contact span to go stale.
+    contact::contact_problem<record_type> problem{{}, {}, velocity_, {}};
+    contact::contact_problem<record_type> free_view{{}, {}, free_body_velocity_, {}};
     if constexpr (record_type::has_levers) {
       problem.spin = spin_;
       free_view.spin = free_spin_;
