@@ -39,7 +39,8 @@ inline constexpr std::size_t shuffle_tile = 4096;
 /// after it, which is what the scramble is for.
 template <class Item> class tiled_shuffle {
  public:
-  /// Permutes `items`; `body(item)` is its body slot, below `body_count`.
+  /// Permutes `items` (whose buffer it may exchange for one of its own); `body(item)` is its
+  /// body slot, below `body_count`.
   template <class BodyOf>
   void operator()(std::vector<Item>& items, std::size_t body_count, BodyOf&& body, split_mix64& rng) {
     const std::size_t n = items.size();
@@ -47,29 +48,44 @@ template <class Item> class tiled_shuffle {
       moreau::shuffle(items.begin(), n, rng);
       return;
     }
+    // The permutation is drawn on 4-byte indices (cache resident: 1.3 MB each at 3.2e5
+    // contacts) and the items then move once, by a gather. Sorting the items themselves and
+    // copying them out tile by tile read every 56-byte contact four times and wrote it twice;
+    // now it is read twice (its body, then the gather) and written once. Same permutation, same
+    // draws. Alternating A/B on the contacts of the 1e5 layer: 146–184 → 133–174 ns per body.
     start_.assign(body_count + 1, 0);
-    for (const Item& c : items) ++start_[body(c) + 1];
+    body_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      body_[k] = static_cast<std::uint32_t>(body(items[k]));
+      ++start_[body_[k] + 1];
+    }
     for (std::size_t i = 1; i <= body_count; ++i) start_[i] += start_[i - 1];
-    sorted_.resize(n);
-    for (const Item& c : items) sorted_[start_[body(c)]++] = c;
+    by_body_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) by_body_[start_[body_[k]]++] = static_cast<std::uint32_t>(k);
 
     const std::size_t tiles = (n + shuffle_tile - 1) / shuffle_tile;
     tile_order_.resize(tiles);
     for (std::size_t t = 0; t < tiles; ++t) tile_order_[t] = t;
     moreau::shuffle(tile_order_.begin(), tiles, rng);
-    auto out = items.begin();
+    std::vector<std::uint32_t>& order = body_;  // the body ids are no longer needed
+    auto out = order.begin();
     for (const std::size_t t : tile_order_) {
       const std::size_t first = t * shuffle_tile, size = std::min(shuffle_tile, n - first);
-      const auto tile = std::copy_n(sorted_.begin() + std::ptrdiff_t(first), size, out);
+      const auto tile = std::copy_n(by_body_.begin() + std::ptrdiff_t(first), size, out);
       moreau::shuffle(out, size, rng);
       out = tile;
     }
+    moved_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) moved_[k] = items[order[k]];
+    items.swap(moved_);
   }
 
  private:
-  std::vector<std::size_t> start_;
-  std::vector<Item> sorted_;
+  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> body_;     // body of each item, then the permutation
+  std::vector<std::uint32_t> by_body_;  // item indices in body order
   std::vector<std::size_t> tile_order_;
+  std::vector<Item> moved_;
 };
 
 }  // namespace moreau::solvers::order

@@ -44,8 +44,7 @@ class uniform_grid {
 
     const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(2 * n, 16));
     mask_ = buckets - 1;
-    bucket_start_.assign(buckets + 1, 0);
-    stamp_.assign(buckets, 0);
+    slot_.assign(buckets + 1, bucket_slot{});
     query_ = 0;
     cell_.resize(n);
     bucket_of_.resize(n);
@@ -56,11 +55,19 @@ class uniform_grid {
                                           cell_coordinate(double(centres[i].z()) * inv_cell)};
       cell_[i] = c;
       bucket_of_[i] = bucket(c);
-      ++bucket_start_[bucket_of_[i] + 1];
+      ++slot_[bucket_of_[i]].start;  // the count, until the prefix sum below
     }
-    for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
-    cursor_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // here the fill position of each bucket
-    for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
+    // Counting sort. The fill runs backwards from each bucket's end, so a bucket lists its
+    // bodies ascending and every cursor is left at its bucket's start, ready for the query.
+    std::uint32_t sum = 0;
+    for (bucket_slot& s : slot_) {
+      const std::uint32_t count = s.start;
+      s.start = sum;
+      sum += count;
+      s.cursor = sum;
+    }
+    for (std::size_t i = n; i-- > 0;) sorted_[--slot_[bucket_of_[i]].cursor] = static_cast<std::uint32_t>(i);
+    cursors_at_start_ = true;
   }
 
   /// fn(i, j) for every candidate pair, i < j; each pair once. Bodies i ascending; for each,
@@ -68,7 +75,9 @@ class uniform_grid {
   /// ascending.
   template <class Fn> void for_each_candidate_pair(Fn&& fn) const {
     const std::size_t n = cell_.size();
-    cursor_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
+    if (!cursors_at_start_)
+      for (bucket_slot& s : slot_) s.cursor = s.start;
+    cursors_at_start_ = false;
     // Non-empty buckets around the current cell, first visit kept. Bodies of one cell share it,
     // and the spatial numbering (world::sort_bodies_spatially) makes them consecutive.
     std::array<std::uint32_t, 27> visit{};
@@ -86,9 +95,10 @@ class uniform_grid {
           for (int dy = -1; dy <= 1; ++dy)
             for (int dz = -1; dz <= 1; ++dz) {
               const std::uint32_t b = bucket({c[0] + dx, c[1] + dy, c[2] + dz});
-              if (stamp_[b] == stamp) continue;
-              stamp_[b] = stamp;
-              if (bucket_start_[b] != bucket_start_[b + 1]) visit[visits++] = b;
+              bucket_slot& s = slot_[b];
+              if (s.stamp == stamp) continue;
+              s.stamp = stamp;
+              if (s.start != slot_[b + 1].start) visit[visits++] = b;
             }
       }
       // A bucket lists its bodies in ascending order and i only grows, so its entries j ≤ i
@@ -99,10 +109,10 @@ class uniform_grid {
       const auto ii = static_cast<std::uint32_t>(i);
       for (std::size_t v = 0; v < visits; ++v) {
         const std::uint32_t b = visit[v];
-        const std::uint32_t end = bucket_start_[b + 1];
-        std::uint32_t k = cursor_[b];
+        const std::uint32_t end = slot_[b + 1].start;
+        std::uint32_t k = slot_[b].cursor;
         while (k < end && sorted_[k] <= ii) ++k;
-        cursor_[b] = k;
+        slot_[b].cursor = k;
         for (; k < end; ++k) fn(ii, sorted_[k]);
       }
     }
@@ -128,13 +138,22 @@ class uniform_grid {
   std::uint64_t mask_ = 0;
   std::vector<std::array<std::int64_t, 3>> cell_;
   std::vector<std::uint32_t> bucket_of_;
-  std::vector<std::uint32_t> bucket_start_;
+  // What a query reads of one bucket, side by side: its first entry in sorted_ (the next
+  // slot's start is its end), the first entry not yet passed by i, and its visit mark. A
+  // neighbour cell hashes to a random bucket, and with three separate arrays each of these
+  // was a cache miss of its own; one 12-byte slot makes it one line. 1e5 layer (a 2.4 MB
+  // table, past the 2 MB L2), alternating A/B in one process: query 800–809 → 698–700 ns per
+  // body, rebuild 46 → 61–65; cachegrind L1 read misses of the query −65 %. Same pairs, same
+  // order. cursor and stamp are scratch (mutable: a const query only touches them).
+  struct bucket_slot {
+    std::uint32_t start = 0;
+    std::uint32_t cursor = 0;
+    std::uint32_t stamp = 0;
+  };
+  mutable std::vector<bucket_slot> slot_;
   std::vector<std::uint32_t> sorted_;
-  // Scratch (mutable: a const query only touches it): visit marks, and per bucket the first
-  // entry not yet passed by i (the counting sort's fill position during rebuild).
-  mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t query_ = 0;
-  mutable std::vector<std::uint32_t> cursor_;
+  mutable bool cursors_at_start_ = false;
 };
 
 static_assert(BroadPhase<uniform_grid>);
