@@ -49,10 +49,11 @@ template <class Item> class tiled_shuffle {
       return;
     }
     // The permutation is drawn on 4-byte indices (cache resident: 1.3 MB each at 3.2e5
-    // contacts) and the items then move once, by a gather. Sorting the items themselves and
-    // copying them out tile by tile read every 56-byte contact four times and wrote it twice;
-    // now it is read twice (its body, then the gather) and written once. Same permutation, same
-    // draws. Alternating A/B on the contacts of the 1e5 layer: 146–184 → 133–174 ns per body.
+    // contacts) and the items then move once, by a gather. Sorting the items themselves, copying
+    // them out tile by tile and swapping them within the tile read every 56-byte contact four
+    // times and wrote it three times; now it is read twice (its body, then the gather) and
+    // written once. Same permutation, same draws. Alternating A/B on the contacts of the 1e5
+    // layer: 146–184 → 133–174 ns per body.
     start_.assign(body_count + 1, 0);
     body_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
