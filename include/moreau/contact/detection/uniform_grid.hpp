@@ -141,8 +141,9 @@ class uniform_grid {
   // What a query reads of one bucket, side by side: its first entry in sorted_ (the next
   // slot's start is its end), the first entry not yet passed by i, and its visit mark. A
   // neighbour cell hashes to a random bucket, and with three separate arrays each of these
-  // was a cache miss of its own; one 12-byte slot makes it one line. 1e5 layer (a 2.4 MB
-  // table, past the 2 MB L2), alternating A/B in one process: query 800–809 → 698–700 ns per
+  // was a cache miss of its own; one 12-byte slot makes it one line. 1e5 layer (2^18 slots,
+  // 3.1 MB, past the 2 MB L2; the counting sort's working set, 1 MB before, is why the rebuild
+  // got slower), alternating A/B in one process: query 800–809 → 698–700 ns per
   // body, rebuild 46 → 61–65; cachegrind L1 read misses of the query −65 %. Same pairs, same
   // order. cursor and stamp are scratch (mutable: a const query only touches them).
   struct bucket_slot {
