@@ -48,9 +48,10 @@ template <class Record> struct contact_problem {
     if constexpr (has_tangent) {
       if constexpr (has_spin) {
         const vec3<scalar> w = c.levers.lever_a * spin[c.a] + c.levers.lever_b * spin[c.b];
-        return {dv.dot(c.normal), dv.dot(c.tangent.t) - w.dot(c.tangent.s), dv.dot(c.tangent.s) + w.dot(c.tangent.t)};
+        const vec3<scalar> s = c.second_tangent();
+        return {dv.dot(c.normal), dv.dot(c.tangent.t) - w.dot(s), dv.dot(s) + w.dot(c.tangent.t)};
       } else {
-        return {dv.dot(c.normal), dv.dot(c.tangent.t), dv.dot(c.tangent.s)};
+        return {dv.dot(c.normal), dv.dot(c.tangent.t), dv.dot(c.second_tangent())};
       }
     } else {
       return dv.dot(c.normal);
@@ -65,11 +66,12 @@ template <class Record> struct contact_problem {
   /// v += M⁻¹ H_α Δp for both bodies of the contact.
   MOREAU_FORCE_INLINE void apply_impulse(const Record& c, const impulse_type& dp) const noexcept {
     if constexpr (has_tangent) {
-      const vec3<scalar> P = dp[0] * c.normal + dp[1] * c.tangent.t + dp[2] * c.tangent.s;
+      const vec3<scalar> s = c.second_tangent();
+      const vec3<scalar> P = dp[0] * c.normal + dp[1] * c.tangent.t + dp[2] * s;
       velocity[c.a] += c.inverse_mass_a * P;
       velocity[c.b] -= c.inverse_mass_b * P;
       if constexpr (has_spin) {
-        const vec3<scalar> nxP = dp[1] * c.tangent.s - dp[2] * c.tangent.t;
+        const vec3<scalar> nxP = dp[1] * s - dp[2] * c.tangent.t;
         spin[c.a] -= c.levers.spin_a * nxP;
         spin[c.b] -= c.levers.spin_b * nxP;
       }

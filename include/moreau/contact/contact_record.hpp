@@ -28,8 +28,7 @@ struct lever_tag {};
 }  // namespace detail
 
 template <std::floating_point T> struct tangent_part {
-  vec3<T> t;        ///< first tangent, unit, ⟂ n
-  vec3<T> s;        ///< second tangent, n = t × s
+  vec3<T> t;        ///< first tangent, unit, ⟂ n; the second, s = n × t, is not stored
   T inverse_w_t;    ///< 1/w_t [kg]
   T friction;       ///< μ of the pair [-]
 };
@@ -57,13 +56,23 @@ template <std::floating_point T, int ImpulseDim, bool HasRotation> struct contac
   impulse_type impulse;  ///< p over the step, (n, t, s) [N s]
   MOREAU_NO_UNIQUE_ADDRESS present_if<has_tangent, tangent_part<T>, detail::tangent_tag> tangent;
   MOREAU_NO_UNIQUE_ADDRESS present_if<has_levers, lever_part<T>, detail::lever_tag> levers;
+
+  /// s = n × t, so n = t × s. Recomputed where it is used rather than stored: 24 bytes less
+  /// per record, and at 1e5 bodies the records pass between memory and cache six times a step
+  /// (cachegrind, 1e5 layer, 4 one-sweep steps: 34.14 → 32.53 M last-level misses, 0.5 % more
+  /// instructions). The same bits as the stored value, which assembly computed the same way.
+  [[nodiscard]] vec3<T> second_tangent() const noexcept
+    requires has_tangent
+  {
+    return normal.cross(tangent.t);
+  }
 };
 
 // Byte sizes of the hot records (STYLE.md §5.7 rule 6): frictionless 72, Coulomb without
-// rotation 152, Coulomb with rotation 184.
+// rotation 128, Coulomb with rotation 160.
 static_assert(sizeof(contact_record<double, 1, true>) == 72);
 static_assert(sizeof(contact_record<double, 1, false>) == 72);
-static_assert(sizeof(contact_record<double, 3, false>) == 152);
-static_assert(sizeof(contact_record<double, 3, true>) == 184);
+static_assert(sizeof(contact_record<double, 3, false>) == 128);
+static_assert(sizeof(contact_record<double, 3, true>) == 160);
 
 }  // namespace moreau::contact

@@ -259,7 +259,7 @@ template <class Config> class world {
     if constexpr (is_compliant)
       return c.force;
     else if constexpr (record_type::has_tangent)
-      return c.impulse[0] * c.normal + c.impulse[1] * c.tangent.t + c.impulse[2] * c.tangent.s;
+      return c.impulse[0] * c.normal + c.impulse[1] * c.tangent.t + c.impulse[2] * c.second_tangent();
     else
       return c.impulse * c.normal;
   }
@@ -283,7 +283,7 @@ template <class Config> class world {
     for (std::size_t k = 0; k < n; ++k) {
       const record_type& c = records_[k];
       const vec3<double> nn = c.normal.template cast<double>(), t = c.tangent.t.template cast<double>(),
-                         s_ = c.tangent.s.template cast<double>();
+                         s_ = c.second_tangent().template cast<double>();
       for (int end = 0; end < 2; ++end) {
         const std::uint32_t body = end == 0 ? c.a : c.b;
         if (body >= bodies_.size()) continue;  // the static wall slot
@@ -614,7 +614,6 @@ template <class Config> class world {
         const scalar tn = t.norm();
         t = tn > scalar(1e-6) ? vec3<scalar>(t / tn) : math::any_orthogonal_unit(g.normal);
         c.tangent.t = t;
-        c.tangent.s = g.normal.cross(t);
         c.tangent.friction = scalar(law::friction_of(pair));
         scalar w_t = w_n;
         if constexpr (record_type::has_levers) {

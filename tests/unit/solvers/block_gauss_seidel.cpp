@@ -206,7 +206,6 @@ struct sphere_pile {
       c.b = pd.b;
       c.normal = pd.normal.normalized();
       c.tangent.t = math::any_orthogonal_unit(c.normal);
-      c.tangent.s = c.normal.cross(c.tangent.t);
       c.inverse_mass_a = 1 / mass[pd.a];
       c.inverse_mass_b = pd.b == wall ? 0.0 : 1 / mass[pd.b];
       c.levers.lever_a = radius[pd.a];

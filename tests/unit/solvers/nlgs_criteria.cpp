@@ -17,7 +17,6 @@ record make_contact(std::uint32_t a, std::uint32_t b, double inv_mass_a, double 
   c.b = b;
   c.normal = vec3<double>::UnitZ();
   c.tangent.t = vec3<double>::UnitX();
-  c.tangent.s = vec3<double>::UnitY();
   c.inverse_mass_a = inv_mass_a;
   c.inverse_mass_b = inv_mass_b;
   c.inverse_w_n = 1.0 / (inv_mass_a + inv_mass_b);
