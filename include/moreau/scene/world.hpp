@@ -442,7 +442,24 @@ template <class Config> class world {
     const auto t_solve = clock::now();
     contact::contact_problem<record_type> problem{records_, free_local_, velocity_, {}};
     if constexpr (record_type::has_levers) problem.spin = spin_;
-    report_.solver = solver_.solve(problem, def_.solver);
+    // A solver whose checks visit the contacts (nonlinear_gauss_seidel::no_visit) hands over
+    // the solved local velocities at its last check: the interpenetration and the memory for
+    // the next step are taken there (so inside the solve time), not in one more pass over the
+    // records. The velocities are the same, so are the results, bit for bit.
+    interpenetration_sums pen;
+    previous_.resize(records_.size());
+    auto at_check = [&](std::size_t k, const impulse_type& u) {
+      if (k == 0) pen = {};  // a new check: only the last one counts
+      if constexpr (record_type::has_tangent)
+        measure_and_remember(k, u[0], dt, theta, pen);
+      else
+        measure_and_remember(k, u, dt, theta, pen);
+    };
+    constexpr bool checks_visit = requires { solver_.solve(problem, def_.solver, at_check); };
+    if constexpr (checks_visit)
+      report_.solver = solver_.solve(problem, def_.solver, at_check);
+    else
+      report_.solver = solver_.solve(problem, def_.solver);
     report_.solve_seconds = seconds_since(t_solve);
 
     const auto t_update = clock::now();
@@ -455,7 +472,10 @@ template <class Config> class world {
         integrator_type::update_orientations(bodies_.orientation, bodies_.angular_velocity,
                                              bodies_.angular_velocity.data(), dt, theta);
     }
-    measure_interpenetration_and_remember(problem, dt, theta);
+    if constexpr (!checks_visit)
+      for (std::size_t k = 0; k < records_.size(); ++k) measure_and_remember(k, problem.normal_velocity(records_[k]), dt, theta, pen);
+    report_.max_interpenetration = pen.max_ratio;
+    report_.mean_interpenetration = records_.empty() ? 0.0 : pen.sum_ratio / double(records_.size());
     last_dt_ = dt;
     report_.bodies = bodies_.size();
     report_.contacts = records_.size();
@@ -638,22 +658,19 @@ template <class Config> class world {
     }
   }
 
-  // One pass over the solved records, which at 1e5 contacts (63 MB) no longer sit in cache:
-  // the interpenetration g_end ≈ g_m + θΔt u_n,i+1 (the first-order gap at the end of the
-  // step) into the report, and each contact's memory for the next step.
-  template <class Problem> void measure_interpenetration_and_remember(const Problem& problem, scalar dt, scalar theta) {
-    double max_ratio = 0, sum_ratio = 0;
-    previous_.resize(records_.size());
-    for (std::size_t k = 0; k < records_.size(); ++k) {
-      const record_type& c = records_[k];
-      const scalar g_end = info_[k].gap + theta * dt * problem.normal_velocity(c);
-      const double ratio = double(std::max(scalar(0), -g_end) / info_[k].local_radius);
-      max_ratio = std::max(max_ratio, ratio);
-      sum_ratio += ratio;
-      remember_contact(k);
-    }
-    report_.max_interpenetration = max_ratio;
-    report_.mean_interpenetration = records_.empty() ? 0.0 : sum_ratio / double(records_.size());
+  // Contact k after the solve, u_n its normal velocity at the end of the step: the
+  // interpenetration g_end ≈ g_m + θΔt u_n,i+1 (the first-order gap at the end of the step)
+  // relative to the local radius, and the contact's memory for the next step.
+  struct interpenetration_sums {
+    double max_ratio = 0;
+    double sum_ratio = 0;
+  };
+  void measure_and_remember(std::size_t k, scalar u_n, scalar dt, scalar theta, interpenetration_sums& sums) {
+    const scalar g_end = info_[k].gap + theta * dt * u_n;
+    const double ratio = double(std::max(scalar(0), -g_end) / info_[k].local_radius);
+    sums.max_ratio = std::max(sums.max_ratio, ratio);
+    sums.sum_ratio += ratio;
+    remember_contact(k);
   }
 
   // ---- explicit integrators with a compliant law ------------------------------------

@@ -11,6 +11,8 @@
 //            and the natural-map residual at r⁰ → stop when the criterion holds
 //
 // A check costs about one sweep, so with k = 50 it is ~2 % of the solver time (reported).
+// A check can also show each contact's local velocity to the caller (solve(…, visit)); the
+// last check sees the solved state, and the world takes its end-of-step pass there.
 // Warm start comes from the caller: p_α enters with the previous step's impulse.
 //
 // The same sweep runs on a rigid_contact_problem (polyhedra, general W_αα): there the local
@@ -64,8 +66,22 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     require(p.local.max_iterations >= 1, where, "local solver max_iterations must be >= 1", p.local.max_iterations);
   }
 
+  /// What a check shows its caller: `visit(k, u)` for every contact k, in ascending k, at every
+  /// check, with u = H_αᵀ v (no bias) at the impulses checked. The last check is the last thing
+  /// solve() does, so once it returns, the last visit of each k saw the solved velocities: the
+  /// world takes the interpenetration and the warm-start memory there instead of in one more
+  /// pass over the records (55 MB at 1e5 bodies). The default visits nothing.
+  struct no_visit {
+    template <class U> constexpr void operator()(std::size_t, const U&) const noexcept {}
+  };
+
   template <class Record>
   solve_report solve(const contact::contact_problem<Record>& problem, const parameters& params) const {
+    return solve(problem, params, no_visit{});
+  }
+
+  template <class Record, class Visit>
+  solve_report solve(const contact::contact_problem<Record>& problem, const parameters& params, Visit&& visit) const {
     solve_report report;
     if (problem.size() == 0) return report;
     using T = typename contact::contact_problem<Record>::scalar;
@@ -79,7 +95,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
           sweep_once<true>(problem, omega);
       }
       report.iterations += sweeps;
-      if (check(problem, params.tolerance, report)) break;
+      if (timed_check([&] { return measure(problem, visit); }, params.tolerance, report)) break;
     }
     return report;
   }
@@ -104,12 +120,19 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
 
   /// Both families of convergence measures at the current impulses, without changing them.
   template <class Record> static convergence_measures measure(const contact::contact_problem<Record>& problem) {
+    return measure(problem, no_visit{});
+  }
+
+  /// The same, showing each contact's local velocity to `visit` (see no_visit).
+  template <class Record, class Visit>
+  static convergence_measures measure(const contact::contact_problem<Record>& problem, Visit&& visit) {
     using T = typename contact::contact_problem<Record>::scalar;
     lmgc90_norm_sums sums;
     double sum_f = 0, sum_q = 0, sum_r = 0, sum_u = 0;
     for (std::size_t k = 0; k < problem.size(); ++k) {
       const Record& c = problem.contacts[k];
       const auto u = problem.local_velocity(c);
+      visit(k, u);
       const auto r0 = c.impulse;
       sum_q += double(square(problem.free_velocity[k]));
       // Unloaded and not closing (as in sweep_once): r¹ = r⁰ = 0 adds nothing to the LMGC90

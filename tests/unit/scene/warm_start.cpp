@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -131,4 +132,85 @@ TEST_CASE("sorting the bodies in space keeps states and warm start", "[scene][wa
   const auto after = impulses();
   REQUIRE(after.size() == before.size());
   for (const auto& [pair, p] : before) CHECK((after.at(pair) - p).norm() < 1e-9 * p.norm());
+}
+
+// The solver's checks hand the world each contact's local velocity, and only the last check
+// sees the solved state: the warm-start memory and the interpenetration of the report must come
+// from it, not from an earlier check. A pile of spheres lands on a plane, solved to 1e-12 with
+// a check after every sweep, so that a landing step takes many checks and the impulses change
+// from one to the next. The report's interpenetration is recomputed from the solved contacts;
+// the next step, relaxed by ω = 1e-9 and cut to one sweep, leaves each impulse where its warm
+// start put it, so it shows the memory: the impulses of the last check. A twin run cut to its
+// first check at that step solves to other impulses, so the comparison can tell them apart.
+TEST_CASE("warm start and interpenetration come from the solver's last check", "[scene][warm_start]") {
+  using W = world<fixed_order>;
+  const auto make = [] {
+    W w{{.contact_law = {.friction = 0.4}, .solver = {.tolerance = 1e-12, .sweeps_per_check = 1, .max_checks = 100000}}};
+    const auto m = w.add_material({.density = 1000});
+    w.add(boundaries::plane<double>{}, m);
+    split_mix64 rng(7);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        for (int l = 0; l < 3; ++l)
+          w.add_body({0.01 * (0.8 + 0.4 * rng.uniform())},
+                     {.position = {0.025 * i + 0.004 * rng.uniform(), 0.025 * j + 0.004 * rng.uniform(), 0.013 + 0.025 * l},
+                      .material = m});
+    return w;
+  };
+  using key = std::pair<std::uint32_t, std::uint32_t>;
+  const auto impulses = [](const W& w) {
+    std::map<key, vec3<double>> out;
+    for (std::size_t k = 0; k < w.contacts().size(); ++k)
+      out[{w.contact_infos()[k].a, w.contact_infos()[k].partner}] = w.contacts()[k].impulse;
+    return out;
+  };
+  const double dt = 1e-3;  // coarse: the landings take many checks (the test is about bookkeeping)
+  W w = make(), first_check_only = make();
+  // Once the pile has formed, a step that needs many checks and leaves a contact interpenetrating.
+  int steps = 0;
+  for (; steps < 300; ++steps) {
+    const auto& rep = w.step(dt);
+    if (steps >= 50 && rep.solver.checks >= 5 && rep.contacts >= 20 && rep.max_interpenetration > 0) break;
+    first_check_only.step(dt);
+  }
+  REQUIRE(steps < 300);
+  const step_report rep = w.last_report();
+
+  const double theta = w.parameters().integrator.theta;
+  double max_ratio = 0, sum_ratio = 0;
+  for (std::size_t k = 0; k < w.contacts().size(); ++k) {
+    const auto& c = w.contacts()[k];
+    const auto& info = w.contact_infos()[k];
+    const bool wall = (info.partner & W::wall_bit) != 0;
+    const vec3<double> vb = wall ? vec3<double>::Zero() : w.bodies().velocity[info.partner];
+    const double g_end = info.gap + theta * dt * (w.bodies().velocity[info.a] - vb).dot(c.normal);
+    const double ratio = std::max(0.0, -g_end) / info.local_radius;
+    max_ratio = std::max(max_ratio, ratio);
+    sum_ratio += ratio;
+  }
+  CHECK(rep.max_interpenetration == Approx(max_ratio).epsilon(1e-12));
+  CHECK(rep.mean_interpenetration == Approx(sum_ratio / double(rep.contacts)).epsilon(1e-12));
+
+  const auto solved = impulses(w);
+  first_check_only.parameters().solver.max_checks = 1;
+  first_check_only.step(dt);
+  const auto at_first_check = impulses(first_check_only);
+  double largest_difference = 0;
+  double largest_impulse = 0;
+  for (const auto& [pair, p] : solved) largest_impulse = std::max(largest_impulse, p.norm());
+  for (const auto& [pair, p] : solved)
+    if (at_first_check.count(pair) && p.norm() > 1e-3 * largest_impulse) largest_difference = std::max(largest_difference, (at_first_check.at(pair) - p).norm() / p.norm());
+  CHECK(largest_difference > 1e-4);
+
+  w.parameters().solver.relaxation = 1e-9;
+  w.parameters().solver.max_checks = 1;
+  w.step(dt);
+  const auto warm = impulses(w);
+  int persistent = 0;
+  for (const auto& [pair, p] : solved) {
+    if (!warm.count(pair) || p.norm() == 0) continue;
+    ++persistent;
+    CHECK((warm.at(pair) - p).norm() < 1e-7 * p.norm() + 1e-12 * largest_impulse);
+  }
+  CHECK(persistent >= 10);
 }
