@@ -39,6 +39,10 @@ template <class Record> struct contact_problem {
   std::span<const impulse_type> free_velocity;  ///< q_α = H_αᵀ v_free + (bias, 0, 0) [m/s]
   std::span<vec3<scalar>> velocity;             ///< accumulators, N + 1 entries [m/s]
   MOREAU_NO_UNIQUE_ADDRESS present_if<has_spin, std::span<vec3<scalar>>, detail::spin_span_tag> spin;
+  /// Σ_α ‖q_α‖² (in double, contact by contact in order) where the assembly summed it and
+  /// leaves `free_velocity` empty: a check then needs no q_α, only this sum. Negative: the
+  /// checks sum `free_velocity` themselves.
+  double free_velocity_squared_sum = -1;
 
   [[nodiscard]] std::size_t size() const noexcept { return contacts.size(); }
 

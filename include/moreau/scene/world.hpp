@@ -316,10 +316,19 @@ template <class Config> class world {
     w.setFromTriplets(triplets.begin(), triplets.end());
     solvers::local_problem out;
     out.delassus = solvers::block_sparse_matrix::from_sparse(w);
-    out.free_velocity.resize(Eigen::Index(3 * n));
+    // q = Hᵀ v_free + bias e_N, with the same H, from the step's free velocities (the step
+    // keeps only Σ‖q_α‖², not q_α).
+    out.free_velocity.setZero(Eigen::Index(3 * n));
+    for (std::size_t body = 0; body < by_body.size(); ++body) {
+      if (by_body[body].empty()) continue;  // only slots of the last step's contacts are read
+      Eigen::Matrix<double, 6, 1> v_free = Eigen::Matrix<double, 6, 1>::Zero();
+      v_free.template head<3>() = free_body_velocity_[body].template cast<double>();
+      if constexpr (record_type::has_levers) v_free.template tail<3>() = free_spin_[body].template cast<double>();
+      for (const side& x : by_body[body]) out.free_velocity.template segment<3>(Eigen::Index(3 * x.contact)) += x.h * v_free;
+    }
     out.friction.resize(Eigen::Index(n));
     for (std::size_t k = 0; k < n; ++k) {
-      out.free_velocity.template segment<3>(Eigen::Index(3 * k)) = free_local_[k].template cast<double>();
+      out.free_velocity[Eigen::Index(3 * k)] += double(records_[k].bias);
       out.friction[Eigen::Index(k)] = double(records_[k].tangent.friction);
     }
     return out;
@@ -440,8 +449,9 @@ template <class Config> class world {
     report_.free_velocity_seconds = seconds_since(t_free);
 
     const auto t_solve = clock::now();
-    contact::contact_problem<record_type> problem{records_, free_local_, velocity_, {}};
+    contact::contact_problem<record_type> problem{records_, {}, velocity_, {}};
     if constexpr (record_type::has_levers) problem.spin = spin_;
+    problem.free_velocity_squared_sum = free_velocity_squared_sum_;
     // A solver whose checks visit the contacts (nonlinear_gauss_seidel::no_visit) hands over
     // the solved local velocities at its last check: the interpenetration and the memory for
     // the next step are taken there (so inside the solve time), not in one more pass over the
@@ -592,7 +602,7 @@ template <class Config> class world {
     const scalar warm_scale = last_dt_ > 0 ? dt / last_dt_ : scalar(1);
     records_.clear();
     info_.clear();
-    free_local_.clear();
+    free_velocity_squared_sum_ = 0;
     // Two views of the bodies: `free_view` (the velocities before any impulse) gives q_α, and
     // `problem` (the accumulators) takes each warm-start impulse as its record is made, in
     // record order: the same sums as a separate pass over the records, bit for bit, without
@@ -653,7 +663,12 @@ template <class Config> class world {
       // q_α = H_αᵀ v_free + bias e_N, from the velocities before any impulse.
       impulse_type q = free_view.local_velocity(c);
       if constexpr (record_type::has_tangent) q[0] += c.bias; else q += c.bias;
-      free_local_.push_back(q);
+      // Only Σ‖q_α‖² is kept (the checks' scale of the natural map), not q_α: at 1e5 bodies
+      // that array (8 MB) was one more stream written here and read by every check.
+      if constexpr (record_type::has_tangent)
+        free_velocity_squared_sum_ += double(q.squaredNorm());
+      else
+        free_velocity_squared_sum_ += double(q * q);
       problem.apply_impulse(c, c.impulse);  // warm start into the accumulators
     }
   }
@@ -862,7 +877,7 @@ template <class Config> class world {
       shuffle_contacts_;
   std::vector<record_type> records_;
   std::vector<contact_info<scalar>> info_;
-  std::vector<impulse_type> free_local_;
+  double free_velocity_squared_sum_ = 0;  // Σ_α ‖q_α‖² of the last assembly
   std::vector<vec3<scalar>> velocity_;
   std::vector<vec3<scalar>> spin_;
   std::vector<vec3<scalar>> free_body_velocity_;  // velocity_ and spin_ before the warm start

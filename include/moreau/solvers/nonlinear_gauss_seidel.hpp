@@ -129,12 +129,13 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     using T = typename contact::contact_problem<Record>::scalar;
     lmgc90_norm_sums sums;
     double sum_f = 0, sum_q = 0, sum_r = 0, sum_u = 0;
+    const bool q_summed = problem.free_velocity_squared_sum >= 0;
     for (std::size_t k = 0; k < problem.size(); ++k) {
       const Record& c = problem.contacts[k];
       const auto u = problem.local_velocity(c);
       visit(k, u);
       const auto r0 = c.impulse;
-      sum_q += double(square(problem.free_velocity[k]));
+      if (!q_summed) sum_q += double(square(problem.free_velocity[k]));
       // Unloaded and not closing (as in sweep_once): r¹ = r⁰ = 0 adds nothing to the LMGC90
       // sums, and the natural map is 0 (r⁰ − Π(−u − μ‖u_T‖e_N) with u_n ≥ 0 lies in the polar
       // cone); only ‖u‖ counts.
@@ -165,6 +166,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       sum_r += double(square(r0));
       sum_u += double(square(u_full));
     }
+    if (q_summed) sum_q = problem.free_velocity_squared_sum;
     return finish_measures(sums, sum_f, sum_q, sum_r, sum_u, problem.size());
   }
 
