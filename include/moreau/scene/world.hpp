@@ -324,7 +324,8 @@ template <class Config> class world {
       Eigen::Matrix<double, 6, 1> v_free = Eigen::Matrix<double, 6, 1>::Zero();
       v_free.template head<3>() = free_body_velocity_[body].template cast<double>();
       if constexpr (record_type::has_levers) v_free.template tail<3>() = free_spin_[body].template cast<double>();
-      for (const side& x : by_body[body]) out.free_velocity.template segment<3>(Eigen::Index(3 * x.contact)) += x.h * v_free;
+      for (const side& x : by_body[body])
+        out.free_velocity.template segment<3>(Eigen::Index(3 * x.contact)) += x.h * v_free;
     }
     out.friction.resize(Eigen::Index(n));
     for (std::size_t k = 0; k < n; ++k) {
@@ -483,7 +484,8 @@ template <class Config> class world {
                                              bodies_.angular_velocity.data(), dt, theta);
     }
     if constexpr (!checks_visit)
-      for (std::size_t k = 0; k < records_.size(); ++k) measure_and_remember(k, problem.normal_velocity(records_[k]), dt, theta, pen);
+      for (std::size_t k = 0; k < records_.size(); ++k)
+        measure_and_remember(k, problem.normal_velocity(records_[k]), dt, theta, pen);
     report_.max_interpenetration = pen.max_ratio;
     report_.mean_interpenetration = records_.empty() ? 0.0 : pen.sum_ratio / double(records_.size());
     last_dt_ = dt;

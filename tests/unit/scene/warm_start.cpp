@@ -145,7 +145,8 @@ TEST_CASE("sorting the bodies in space keeps states and warm start", "[scene][wa
 TEST_CASE("warm start and interpenetration come from the solver's last check", "[scene][warm_start]") {
   using W = world<fixed_order>;
   const auto make = [] {
-    W w{{.contact_law = {.friction = 0.4}, .solver = {.tolerance = 1e-12, .sweeps_per_check = 1, .max_checks = 100000}}};
+    W w{{.contact_law = {.friction = 0.4},
+         .solver = {.tolerance = 1e-12, .sweeps_per_check = 1, .max_checks = 100000}}};
     const auto m = w.add_material({.density = 1000});
     w.add(boundaries::plane<double>{}, m);
     split_mix64 rng(7);
@@ -153,7 +154,8 @@ TEST_CASE("warm start and interpenetration come from the solver's last check", "
       for (int j = 0; j < 4; ++j)
         for (int l = 0; l < 3; ++l)
           w.add_body({0.01 * (0.8 + 0.4 * rng.uniform())},
-                     {.position = {0.025 * i + 0.004 * rng.uniform(), 0.025 * j + 0.004 * rng.uniform(), 0.013 + 0.025 * l},
+                     {.position = {0.025 * i + 0.004 * rng.uniform(), 0.025 * j + 0.004 * rng.uniform(),
+                                   0.013 + 0.025 * l},
                       .material = m});
     return w;
   };
@@ -199,7 +201,8 @@ TEST_CASE("warm start and interpenetration come from the solver's last check", "
   double largest_impulse = 0;
   for (const auto& [pair, p] : solved) largest_impulse = std::max(largest_impulse, p.norm());
   for (const auto& [pair, p] : solved)
-    if (at_first_check.count(pair) && p.norm() > 1e-3 * largest_impulse) largest_difference = std::max(largest_difference, (at_first_check.at(pair) - p).norm() / p.norm());
+    if (at_first_check.count(pair) && p.norm() > 1e-3 * largest_impulse)
+      largest_difference = std::max(largest_difference, (at_first_check.at(pair) - p).norm() / p.norm());
   CHECK(largest_difference > 1e-4);
 
   w.parameters().solver.relaxation = 1e-9;
