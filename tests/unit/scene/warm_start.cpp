@@ -134,6 +134,30 @@ TEST_CASE("sorting the bodies in space keeps states and warm start", "[scene][wa
   for (const auto& [pair, p] : before) CHECK((after.at(pair) - p).norm() < 1e-9 * p.norm());
 }
 
+namespace {
+// The step report's interpenetration, recomputed from the solved contacts: g_end = g_m + θΔt u_n
+// with u_n from the bodies' velocities at the end of the step, relative to the local radius.
+template <class W> void check_interpenetration_report(const W& w, double dt) {
+  const step_report& rep = w.last_report();
+  const double theta = w.parameters().integrator.theta;
+  double max_ratio = 0, sum_ratio = 0;
+  for (std::size_t k = 0; k < w.contacts().size(); ++k) {
+    const auto& c = w.contacts()[k];
+    const auto& info = w.contact_infos()[k];
+    const bool wall = (info.partner & W::wall_bit) != 0;
+    const vec3<double> vb = wall ? vec3<double>::Zero() : w.bodies().velocity[info.partner];
+    const double g_end = info.gap + theta * dt * (w.bodies().velocity[info.a] - vb).dot(c.normal);
+    const double ratio = std::max(0.0, -g_end) / info.local_radius;
+    max_ratio = std::max(max_ratio, ratio);
+    sum_ratio += ratio;
+  }
+  REQUIRE(rep.contacts == w.contacts().size());
+  CHECK(max_ratio > 0);
+  CHECK(rep.max_interpenetration == Approx(max_ratio).epsilon(1e-12));
+  CHECK(rep.mean_interpenetration == Approx(sum_ratio / double(rep.contacts)).epsilon(1e-12));
+}
+}  // namespace
+
 // The solver's checks hand the world each contact's local velocity, and only the last check
 // sees the solved state: the warm-start memory and the interpenetration of the report must come
 // from it, not from an earlier check. A pile of spheres lands on a plane, solved to 1e-12 with
@@ -176,22 +200,8 @@ TEST_CASE("warm start and interpenetration come from the solver's last check", "
     first_check_only.step(dt);
   }
   REQUIRE(steps < 300);
-  const step_report rep = w.last_report();
 
-  const double theta = w.parameters().integrator.theta;
-  double max_ratio = 0, sum_ratio = 0;
-  for (std::size_t k = 0; k < w.contacts().size(); ++k) {
-    const auto& c = w.contacts()[k];
-    const auto& info = w.contact_infos()[k];
-    const bool wall = (info.partner & W::wall_bit) != 0;
-    const vec3<double> vb = wall ? vec3<double>::Zero() : w.bodies().velocity[info.partner];
-    const double g_end = info.gap + theta * dt * (w.bodies().velocity[info.a] - vb).dot(c.normal);
-    const double ratio = std::max(0.0, -g_end) / info.local_radius;
-    max_ratio = std::max(max_ratio, ratio);
-    sum_ratio += ratio;
-  }
-  CHECK(rep.max_interpenetration == Approx(max_ratio).epsilon(1e-12));
-  CHECK(rep.mean_interpenetration == Approx(sum_ratio / double(rep.contacts)).epsilon(1e-12));
+  check_interpenetration_report(w, dt);
 
   const auto solved = impulses(w);
   first_check_only.parameters().solver.max_checks = 1;
@@ -216,4 +226,22 @@ TEST_CASE("warm start and interpenetration come from the solver's last check", "
     CHECK((warm.at(pair) - p).norm() < 1e-7 * p.norm() + 1e-12 * largest_impulse);
   }
   CHECK(persistent >= 10);
+}
+
+// A solver whose checks do not visit the contacts (projected Jacobi) gets the separate pass
+// after the solve instead: the same report, from the same solved velocities.
+TEST_CASE("interpenetration is reported without a visiting solver too", "[scene][warm_start]") {
+  struct jacobi_config : defaults<double> {
+    using solver = solvers::projected_jacobi<>;
+  };
+  world<jacobi_config> w{
+      {.solver = {.tolerance = 1e-6, .sweeps_per_check = 10, .max_checks = 1000, .relaxation = 0.5}}};
+  const auto m = w.add_material({.density = 1000});
+  w.add(boundaries::plane<double>{}, m);
+  for (int i = 0; i < 5; ++i)
+    w.add_body({0.01}, {.position = {0.03 * i, 0, 0.0099}, .velocity = {0, 0, -0.5}, .material = m});
+  const double dt = 1e-3;
+  const auto& rep = w.step(dt);
+  REQUIRE(rep.contacts == 5);
+  check_interpenetration_report(w, dt);
 }
