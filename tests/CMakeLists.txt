@@ -23,6 +23,9 @@ target_compile_definitions(
             MOREAU_CMAKE_PROJECT_VERSION_MINOR=${PROJECT_VERSION_MINOR}
             MOREAU_CMAKE_PROJECT_VERSION_PATCH=${PROJECT_VERSION_PATCH})
 
+# Test files per unity translation unit (0: one unit per binary, 1: no unity build).
+set(MOREAU_TEST_UNITY_BATCH 8 CACHE STRING "test .cpp files compiled together in one unity translation unit")
+
 # moreau_add_catch_binary(<folder> <target> <ctest prefix>): all .cpp under <folder>, with
 # <folder>/main.cpp as the Catch2 main. Skipped while the folder holds nothing but main.cpp.
 function(moreau_add_catch_binary folder target prefix)
@@ -35,6 +38,11 @@ function(moreau_add_catch_binary folder target prefix)
   endif()
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE moreau_test_settings Catch2::Catch2)
+  # Unity batches: each test file alone spends most of its compile time on what they all
+  # share (Catch2, Eigen, the world's instantiations). Under the sanitizers 4 physics files
+  # took 236 s of CPU one by one and 60 s as one unit. main.cpp stays alone (Catch2's main).
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${MOREAU_TEST_UNITY_BATCH})
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${folder}/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   catch_discover_tests(${target} TEST_PREFIX "${prefix}")
 endfunction()
 
@@ -74,4 +82,5 @@ foreach(mode find_package add_subdirectory)
 endforeach()
 
 # The determinism test compares bits: no fused multiply-add contraction there (STYLE.md §5.8).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/physics/stability/long_run.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/physics/stability/long_run.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off
+                                                                                    SKIP_UNITY_BUILD_INCLUSION ON)

@@ -7,7 +7,7 @@ using namespace moreau;
 using Catch::Matchers::Contains;
 
 namespace {
-struct hertz_verlet : defaults<double> {
+struct hertz_verlet_column : defaults<double> {
   using contact_law = contact::hertz_mindlin;
   using integrator = integrators::velocity_verlet;
 };
@@ -26,18 +26,19 @@ template <class W> void build_column(W& w) {
 // e = 0.5) with the same Δt stays bounded: energy never above its initial value, no bead
 // through the plane.
 TEST_CASE("explicit integrators refuse or catch an unstable step; Moreau-Jean stays bounded", "[compliant][stability]") {
-  world<hertz_verlet> probe{{.gravity = {0, 0, 0}}};
+  world<hertz_verlet_column> probe{{.gravity = {0, 0, 0}}};
   build_column(probe);
   probe.step(1e-12);
   const double critical = probe.last_report().critical_time_step;  // Rayleigh time, 5.17e-8 s
   CHECK(critical == Approx(5.17e-8).epsilon(0.01));
   const double dt = 3 * critical;
 
-  world<hertz_verlet> refusing{{.gravity = {0, 0, 0}}};
+  world<hertz_verlet_column> refusing{{.gravity = {0, 0, 0}}};
   build_column(refusing);
   CHECK_THROWS_WITH(refusing.step(dt), Contains("dt exceeds the critical step") && Contains("reduce dt"));
 
-  world<hertz_verlet> going_on{{.gravity = {0, 0, 0}, .integrator = {.above_critical = integrators::on_critical_step::warn}}};
+  world<hertz_verlet_column> going_on{
+      {.gravity = {0, 0, 0}, .integrator = {.above_critical = integrators::on_critical_step::warn}}};
   build_column(going_on);
   bool caught = false;
   for (int k = 0; k < 2000 && !caught; ++k) {

@@ -15,8 +15,10 @@ namespace {
 
 using namespace moreau::jet;
 
-constexpr double a = 0.12e-3;  // reference scene, MODEL.md §7 [m]
-constexpr double b = 0.24e-3;
+// The diameter range [a, b] of the reference scene (MODEL.md §7), called a and b in the comments
+// below; named so that no other test file's locals a, b shadow them in a unity batch [m].
+constexpr double d_min = 0.12e-3;
+constexpr double d_max = 0.24e-3;
 
 double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
 
@@ -52,28 +54,28 @@ double mass_fraction_below(const std::vector<double>& v, double x) {
 
 TEST_CASE("uniform_by_number has mean (a+b)/2 and linear quantiles", "[jet][granulometry]") {
   // Uniform by number on [a, b]: mean (a+b)/2, q-quantile a + q(b−a), all samples in [a, b].
-  const auto d = sample_diameters(uniform_by_number{a, b}, 20000, 7);
-  REQUIRE(mean(d) == Approx((a + b) / 2).epsilon(0.005));
-  REQUIRE(quantile(d, 0.25) == Approx(a + 0.25 * (b - a)).epsilon(0.01));
-  REQUIRE(quantile(d, 0.90) == Approx(a + 0.90 * (b - a)).epsilon(0.01));
-  REQUIRE(*std::min_element(d.begin(), d.end()) >= a);
-  REQUIRE(*std::max_element(d.begin(), d.end()) <= b);
-  REQUIRE(one_sample_ks(d, uniform_by_number{a, b}) < 1.63 / std::sqrt(20000.0));  // α = 1 %
+  const auto d = sample_diameters(uniform_by_number{d_min, d_max}, 20000, 7);
+  REQUIRE(mean(d) == Approx((d_min + d_max) / 2).epsilon(0.005));
+  REQUIRE(quantile(d, 0.25) == Approx(d_min + 0.25 * (d_max - d_min)).epsilon(0.01));
+  REQUIRE(quantile(d, 0.90) == Approx(d_min + 0.90 * (d_max - d_min)).epsilon(0.01));
+  REQUIRE(*std::min_element(d.begin(), d.end()) >= d_min);
+  REQUIRE(*std::max_element(d.begin(), d.end()) <= d_max);
+  REQUIRE(one_sample_ks(d, uniform_by_number{d_min, d_max}) < 1.63 / std::sqrt(20000.0));  // α = 1 %
 }
 
 TEST_CASE("uniform_by_volume has number density ∝ d^-3 and uniform mass", "[jet][granulometry]") {
   // n(d) ∝ d⁻³ on [a, b]: mean ∫d·d⁻³/∫d⁻³ = 2ab/(a+b) (= 0.16 mm here); by mass, half the
   // volume lies below the midpoint because the mass density is uniform.
-  const uniform_by_volume dist{a, b};
+  const uniform_by_volume dist{d_min, d_max};
   const auto d = sample_diameters(dist, 40000, 11);
-  REQUIRE(2 * a * b / (a + b) == Approx(0.16e-3));
-  REQUIRE(mean(d) == Approx(2 * a * b / (a + b)).epsilon(0.005));
-  REQUIRE(mass_fraction_below(d, 0.5 * (a + b)) == Approx(0.5).margin(0.01));
-  REQUIRE(mass_fraction_below(d, a + 0.25 * (b - a)) == Approx(0.25).margin(0.01));
+  REQUIRE(2 * d_min * d_max / (d_min + d_max) == Approx(0.16e-3));
+  REQUIRE(mean(d) == Approx(2 * d_min * d_max / (d_min + d_max)).epsilon(0.005));
+  REQUIRE(mass_fraction_below(d, 0.5 * (d_min + d_max)) == Approx(0.5).margin(0.01));
+  REQUIRE(mass_fraction_below(d, d_min + 0.25 * (d_max - d_min)) == Approx(0.25).margin(0.01));
   // Number median: F(d) = 1/2 ⇒ d = (a⁻²/2 + b⁻²/2)^(−1/2).
-  REQUIRE(quantile(d, 0.5) == Approx(1.0 / std::sqrt(0.5 / (a * a) + 0.5 / (b * b))).epsilon(0.01));
-  REQUIRE(dist.number_cdf(a) == 0.0);
-  REQUIRE(dist.number_cdf(b) == 1.0);
+  REQUIRE(quantile(d, 0.5) == Approx(1.0 / std::sqrt(0.5 / (d_min * d_min) + 0.5 / (d_max * d_max))).epsilon(0.01));
+  REQUIRE(dist.number_cdf(d_min) == 0.0);
+  REQUIRE(dist.number_cdf(d_max) == 1.0);
   REQUIRE(one_sample_ks(d, dist) < 1.63 / std::sqrt(40000.0));
 }
 
@@ -131,9 +133,9 @@ TEST_CASE("sieve_table: beads sampled by number reproduce the mass-passing table
   REQUIRE(quantile(d, f) == Approx(0.15e-3).epsilon(0.01));
 
   // A two-point table [a, b] with 0 → 1 is uniform by volume, exactly.
-  const sieve_table two{{a, b}, {0.0, 1.0}};
+  const sieve_table two{{d_min, d_max}, {0.0, 1.0}};
   for (double x : {0.13e-3, 0.16e-3, 0.2e-3, 0.23e-3})
-    REQUIRE(two.number_cdf(x) == Approx(uniform_by_volume{a, b}.number_cdf(x)).epsilon(1e-12));
+    REQUIRE(two.number_cdf(x) == Approx(uniform_by_volume{d_min, d_max}.number_cdf(x)).epsilon(1e-12));
 
   // An empty interval (flat cumulative fraction) holds no beads.
   const sieve_table gap{{0.1e-3, 0.2e-3, 0.3e-3, 0.4e-3}, {0.0, 0.5, 0.5, 1.0}};
@@ -154,16 +156,17 @@ TEST_CASE("ks_distance matches hand-computed values and separates laws", "[jet][
 
   // Same law, independent seeds: D = 0.022 < D_crit(5 %) = 0.027. Uniform by number vs by
   // volume on the same range: D = 0.245 (≈ max|F_n − F_v| analytically), far above.
-  const auto x1 = sample_diameters(uniform_by_number{a, b}, 5000, 1);
-  const auto x2 = sample_diameters(uniform_by_number{a, b}, 5000, 2);
-  const auto y = sample_diameters(uniform_by_volume{a, b}, 5000, 3);
+  const auto x1 = sample_diameters(uniform_by_number{d_min, d_max}, 5000, 1);
+  const auto x2 = sample_diameters(uniform_by_number{d_min, d_max}, 5000, 2);
+  const auto y = sample_diameters(uniform_by_volume{d_min, d_max}, 5000, 3);
   const double crit = ks_critical_value(5000, 5000, 0.05);
   REQUIRE(ks_distance(x1, x2) < crit);
   REQUIRE(ks_distance(x1, y) > 4 * crit);
   double analytic = 0.0;
   for (int i = 0; i <= 1000; ++i) {
-    const double x = a + (b - a) * i / 1000.0;
-    analytic = std::max(analytic, std::abs(uniform_by_number{a, b}.number_cdf(x) - uniform_by_volume{a, b}.number_cdf(x)));
+    const double x = d_min + (d_max - d_min) * i / 1000.0;
+    analytic = std::max(analytic, std::abs(uniform_by_number{d_min, d_max}.number_cdf(x) -
+                                           uniform_by_volume{d_min, d_max}.number_cdf(x)));
   }
   REQUIRE(ks_distance(x1, y) == Approx(analytic).margin(3 * crit / 1.358));
 }
@@ -188,8 +191,9 @@ TEST_CASE("make_histogram counts, normalises and reports out-of-range values", "
   const auto dens = make_histogram(v, 0.0, 3.0, 3).density();
   REQUIRE(dens[0] + dens[1] + dens[2] == Approx(6.0 / 9.0));  // widths are 1
   // A uniform sample has a flat density 1/(b − a) within sampling noise.
-  const auto d = sample_diameters(uniform_by_number{a, b}, 40000, 9);
-  for (double x : make_histogram(d, a, b, 10).density()) REQUIRE(x * (b - a) == Approx(1.0).margin(0.06));
+  const auto d = sample_diameters(uniform_by_number{d_min, d_max}, 40000, 9);
+  for (double x : make_histogram(d, d_min, d_max, 10).density())
+    REQUIRE(x * (d_max - d_min) == Approx(1.0).margin(0.06));
 }
 
 TEST_CASE("granulometry rejects bad input, naming the value", "[jet][granulometry]") {

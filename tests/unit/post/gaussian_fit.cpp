@@ -10,20 +10,21 @@
 #include <cstdint>
 #include <vector>
 
+#include <moreau/core/math.hpp>
 #include <moreau/core/random.hpp>
 #include <moreau/post/ring_pressure.hpp>
 
 namespace {
 
 using namespace moreau::post;
-constexpr double pi = 3.141592653589793;
+using moreau::math::pi;  // π, as pi<double>
 constexpr double force = 47.0;      // [N], MODEL.md §8.2.4
 constexpr double rg_true = 0.56e-3; // [m]
 
 // Standard normal deviate from split_mix64 (Box–Muller; the test needs no portability of libm).
 double normal(moreau::split_mix64& rng) {
   const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi<double> * u2);
 }
 
 struct rings {
@@ -62,7 +63,7 @@ TEST_CASE("eq. 4 ring averages integrate to F and match the paper's magnitudes",
   for (std::size_t i = 0; i < g.ring_count(); ++i)
     sum += gaussian_ring_pressure(force, rg_true, g.inner_radius(i), g.outer_radius(i)) * g.area(i);
   REQUIRE(sum == Approx(force * (1.0 - std::exp(-std::pow(2e-3 / rg_true, 2)))).epsilon(1e-12));
-  const double pmax = force / (pi * rg_true * rg_true);
+  const double pmax = force / (pi<double> * rg_true * rg_true);
   const double exact0 = gaussian_ring_pressure(force, rg_true, 0.0, 0.1e-3, ring_model::exact_ring_average);
   const double mid0 = gaussian_ring_pressure(force, rg_true, 0.0, 0.1e-3, ring_model::midpoint);
   REQUIRE(pmax == Approx(47.706e6).epsilon(1e-4));
@@ -77,9 +78,10 @@ TEST_CASE("eq. 4 ring averages integrate to F and match the paper's magnitudes",
   const int m = 20000;
   for (int k = 0; k < m; ++k) {
     const double rr = a + (b - a) * (k + 0.5) / m;
-    q += force / (pi * rg_true * rg_true) * std::exp(-rr * rr / (rg_true * rg_true)) * 2 * pi * rr * (b - a) / m;
+    q += force / (pi<double> * rg_true * rg_true) * std::exp(-rr * rr / (rg_true * rg_true)) * 2 * pi<double> * rr *
+         (b - a) / m;
   }
-  REQUIRE(gaussian_ring_pressure(force, rg_true, a, b) == Approx(q / (pi * (b * b - a * a))).epsilon(1e-7));
+  REQUIRE(gaussian_ring_pressure(force, rg_true, a, b) == Approx(q / (pi<double> * (b * b - a * a))).epsilon(1e-7));
 }
 
 TEST_CASE("fit_gaussian recovers rG from noise-free eq. 4 data to 1e-6", "[post][gaussian_fit]") {
@@ -88,7 +90,7 @@ TEST_CASE("fit_gaussian recovers rG from noise-free eq. 4 data to 1e-6", "[post]
   const rings d = synthetic(0.0, 1);
   const gaussian_fit_result r = fit_gaussian(d.inner, d.outer, d.pressure, force);
   REQUIRE(r.gaussian_radius == Approx(rg_true).epsilon(1e-6));
-  REQUIRE(r.peak_pressure == Approx(force / (pi * r.gaussian_radius * r.gaussian_radius)).epsilon(1e-14));
+  REQUIRE(r.peak_pressure == Approx(force / (pi<double> * r.gaussian_radius * r.gaussian_radius)).epsilon(1e-14));
   REQUIRE(r.peak_pressure == Approx(47.706e6).epsilon(1e-4));
   REQUIRE(r.force == force);
   REQUIRE(r.correlation_percent > 99.0);
@@ -126,7 +128,7 @@ TEST_CASE("fit_gaussian recovers rG within 2 % under 5 % multiplicative noise", 
     const gaussian_fit_result r = fit_gaussian(d.inner, d.outer, d.pressure, force);
     INFO("seed " << seed);
     REQUIRE(r.gaussian_radius == Approx(rg_true).epsilon(0.02));
-    REQUIRE(r.peak_pressure == Approx(force / (pi * r.gaussian_radius * r.gaussian_radius)));
+    REQUIRE(r.peak_pressure == Approx(force / (pi<double> * r.gaussian_radius * r.gaussian_radius)));
     REQUIRE(r.correlation_percent > 99.0);
     REQUIRE(r.r_squared > 0.98);
   }
@@ -162,7 +164,7 @@ TEST_CASE("predictors: eq. 5, its mass-conservation variant and rG(h)", "[post][
   // Reference scene: ρ_w = 1000 kg/m³, D = 0.76 mm, v0 = 319 m/s: ρSv0² = 46.16 N at h = 0; at
   // h = 10 mm with λ = 0.75 m, eq. 5 multiplies by exp(−2h/λ) = 0.97369, mass conservation by
   // exp(−h/λ) = 0.98675, and rG grows by exp(h/2λ) = 1.00669.
-  const double s = pi * 0.38e-3 * 0.38e-3, v0 = 319.0, lambda = 0.75;
+  const double s = pi<double> * 0.38e-3 * 0.38e-3, v0 = 319.0, lambda = 0.75;
   const double f0 = jet_force_eq5(1000.0, s, v0, 0.0, lambda);
   REQUIRE(f0 == Approx(1000.0 * s * v0 * v0));
   REQUIRE(f0 == Approx(46.16).epsilon(1e-3));

@@ -9,12 +9,13 @@
 #include <cstddef>
 #include <vector>
 
+#include <moreau/core/math.hpp>
 #include <moreau/core/random.hpp>
 
 namespace {
 
 using namespace moreau::post;
-constexpr double pi = 3.141592653589793;
+using moreau::math::pi;  // π, as pi<double>
 
 }  // namespace
 
@@ -24,11 +25,11 @@ TEST_CASE("ring_grid: rings iΔr ≤ r < (i+1)Δr out to r_max with areas π(r_{
   REQUIRE(g.ring_count() == 20);
   REQUIRE(g.inner_radius(3) == Approx(0.3e-3));
   REQUIRE(g.outer_radius(3) == Approx(0.4e-3));
-  REQUIRE(g.area(0) == Approx(pi * 0.01e-6));
-  REQUIRE(g.area(5) == Approx(pi * (0.36e-6 - 0.25e-6)));
+  REQUIRE(g.area(0) == Approx(pi<double> * 0.01e-6));
+  REQUIRE(g.area(5) == Approx(pi<double> * (0.36e-6 - 0.25e-6)));
   double total = 0.0;
   for (std::size_t i = 0; i < g.ring_count(); ++i) total += g.area(i);
-  REQUIRE(total == Approx(pi * 4e-6).epsilon(1e-12));
+  REQUIRE(total == Approx(pi<double> * 4e-6).epsilon(1e-12));
   REQUIRE(g.ring_of(0.0) == 0);
   REQUIRE(g.ring_of(0.05e-3) == 0);
   for (std::size_t i = 1; i < 20; ++i) REQUIRE(g.ring_of(g.inner_radius(i)) == i);
@@ -40,7 +41,7 @@ TEST_CASE("ring_grid: rings iΔr ≤ r < (i+1)Δr out to r_max with areas π(r_{
   const ring_grid cut{0.3e-3, 1e-3};
   REQUIRE(cut.ring_count() == 4);
   REQUIRE(cut.outer_radius(3) == Approx(1e-3));
-  REQUIRE(cut.area(3) == Approx(pi * (1e-6 - 0.81e-6)));
+  REQUIRE(cut.area(3) == Approx(pi<double> * (1e-6 - 0.81e-6)));
 }
 
 TEST_CASE("ring pressures: P̄_i = Σp_n/((t_b − t_a) A_i) and F̄ = Σp_n/(t_b − t_a)", "[post][ring_pressure]") {
@@ -58,9 +59,9 @@ TEST_CASE("ring pressures: P̄_i = Σp_n/((t_b − t_a) A_i) and F̄ = Σp_n/(t_
   const double ta = 1e-6, tb = 3e-6;
   const ring_pressure_profile prof = ring_pressures(samples, g, ta, tb, ax, ay);
   REQUIRE(prof.mean_pressure.size() == 5);
-  REQUIRE(prof.mean_pressure[0] == Approx(3e-6 / (2e-6 * pi * 0.01e-6)));
+  REQUIRE(prof.mean_pressure[0] == Approx(3e-6 / (2e-6 * pi<double> * 0.01e-6)));
   REQUIRE(prof.mean_pressure[1] == 0.0);
-  REQUIRE(prof.mean_pressure[2] == Approx(4e-6 / (2e-6 * pi * (0.09e-6 - 0.04e-6))));
+  REQUIRE(prof.mean_pressure[2] == Approx(4e-6 / (2e-6 * pi<double> * (0.09e-6 - 0.04e-6))));
   REQUIRE(prof.contact_count[0] == 2);
   REQUIRE(prof.contact_count[2] == 1);
   REQUIRE(prof.mean_force == Approx(15e-6 / 2e-6));
@@ -88,7 +89,7 @@ TEST_CASE("ring pressures of a uniform load are flat", "[post][ring_pressure]") 
     ++k;
   }
   const auto prof = acc.average(0.0, 1e-5);
-  const double expected = double(n) * j / (1e-5 * pi * 1e-6);
+  const double expected = double(n) * j / (1e-5 * pi<double> * 1e-6);
   REQUIRE(prof.mean_force == Approx(double(n) * j / 1e-5));
   for (std::size_t i = 10; i < 20; ++i) REQUIRE(prof.mean_pressure[i] == Approx(expected).epsilon(0.06));
   acc.clear();

@@ -59,11 +59,11 @@ TEST_CASE("the ring field VTK tiles the disc and carries each ring's pressure", 
       std::size_t n, size;
       in >> n >> size;
       polygons.resize(n);
-      for (auto& poly : polygons) {
+      for (auto& polygon : polygons) {
         std::size_t k;
         in >> k;
-        poly.resize(k);
-        for (auto& i : poly) in >> i;
+        polygon.resize(k);
+        for (auto& i : polygon) in >> i;
       }
     } else if (word == "SCALARS") {
       std::string name, type, lookup, table;
@@ -82,11 +82,11 @@ TEST_CASE("the ring field VTK tiles the disc and carries each ring's pressure", 
   REQUIRE(pressure.size() == polygons.size());
   REQUIRE(fit.size() == polygons.size());
   double area = 0;
-  for (const auto& poly : polygons) {
-    for (const std::size_t i : poly) CHECK(points[i].z() == -0.01);
-    for (std::size_t k = 0; k < poly.size(); ++k) {  // shoelace, counter-clockwise → positive
-      const auto& a = points[poly[k]];
-      const auto& b = points[poly[(k + 1) % poly.size()]];
+  for (const auto& polygon : polygons) {
+    for (const std::size_t i : polygon) CHECK(points[i].z() == -0.01);
+    for (std::size_t k = 0; k < polygon.size(); ++k) {  // shoelace, counter-clockwise → positive
+      const auto& a = points[polygon[k]];
+      const auto& b = points[polygon[(k + 1) % polygon.size()]];
       area += 0.5 * (a.x() * b.y() - b.x() * a.y());
     }
   }
