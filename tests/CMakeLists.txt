@@ -26,9 +26,12 @@ target_compile_definitions(
 # Test files per unity translation unit (0: one unit per binary, 1: no unity build).
 set(MOREAU_TEST_UNITY_BATCH 8 CACHE STRING "test .cpp files compiled together in one unity translation unit")
 
-# moreau_add_catch_binary(<folder> <target> <ctest prefix>): all .cpp under <folder>, with
-# <folder>/main.cpp as the Catch2 main. Skipped while the folder holds nothing but main.cpp.
-function(moreau_add_catch_binary folder target prefix)
+# moreau_add_catch_binary(<folder> <target> <ctest prefix> <cost>): all .cpp under <folder>,
+# with <folder>/main.cpp as the Catch2 main. Skipped while the folder holds nothing but main.cpp.
+# <cost> is the ctest COST of each of its tests: with no timings yet (a fresh CI machine) ctest -j
+# starts the costlier tests first, so the long physics runs start early and the short unit tests
+# fill the other core at the end instead of one long run finishing alone.
+function(moreau_add_catch_binary folder target prefix cost)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   set(tests ${sources})
   list(REMOVE_ITEM tests ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/main.cpp)
@@ -43,16 +46,21 @@ function(moreau_add_catch_binary folder target prefix)
   # took 236 s of CPU one by one and 60 s as one unit. main.cpp stays alone (Catch2's main).
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${MOREAU_TEST_UNITY_BATCH})
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${folder}/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-  catch_discover_tests(${target} TEST_PREFIX "${prefix}")
+  catch_discover_tests(${target} TEST_PREFIX "${prefix}" PROPERTIES COST ${cost})
 endfunction()
 
-moreau_add_catch_binary(unit moreau_unit_tests "unit.")
-moreau_add_catch_binary(physics moreau_physics_tests "physics.")
+moreau_add_catch_binary(unit moreau_unit_tests "unit." 1)
+moreau_add_catch_binary(physics moreau_physics_tests "physics." 10)
+
+# Both Catch2 binaries as one goal (the sanitize build preset): make then compiles their units
+# side by side, where two goals on the command line are built one after the other.
+add_custom_target(moreau_catch_tests)
+add_dependencies(moreau_catch_tests moreau_unit_tests moreau_physics_tests)
 
 # io/: FCLIB files through HDF5, only when moreau::hdf5 exists (-D MOREAU_ENABLE_HDF5=ON, the
 # `hdf5` preset). The FCLIB test problems live in the shared folder beside the repository.
 if(TARGET moreau::hdf5)
-  moreau_add_catch_binary(io moreau_io_tests "io.")
+  moreau_add_catch_binary(io moreau_io_tests "io." 1)
   if(TARGET moreau_io_tests)
     target_link_libraries(moreau_io_tests PRIVATE moreau::hdf5)
     target_compile_definitions(moreau_io_tests PRIVATE MOREAU_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
