@@ -26,26 +26,27 @@ target_compile_definitions(
 # Test files per unity translation unit (0: one unit per binary, 1: no unity build).
 set(MOREAU_TEST_UNITY_BATCH 8 CACHE STRING "test .cpp files compiled together in one unity translation unit")
 
-# moreau_add_catch_binary(<folder> <target> <ctest prefix> <cost>): all .cpp under <folder>,
-# with <folder>/main.cpp as the Catch2 main. Skipped while the folder holds nothing but main.cpp.
+# Catch2's main, compiled once and linked into each Catch2 binary.
+add_library(moreau_catch_main OBJECT catch_main.cpp)
+target_link_libraries(moreau_catch_main PUBLIC Catch2::Catch2 PRIVATE moreau_dev_flags)
+
+# moreau_add_catch_binary(<folder> <target> <ctest prefix> <cost>): all .cpp under <folder>, with
+# Catch2's main from moreau_catch_main. Skipped while the folder holds no .cpp.
 # <cost> is the ctest COST of each of its tests: with no timings yet (a fresh CI machine) ctest -j
 # starts the costlier tests first, so the long physics runs start early and the short unit tests
 # fill the other core at the end instead of one long run finishing alone.
 function(moreau_add_catch_binary folder target prefix cost)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
-  set(tests ${sources})
-  list(REMOVE_ITEM tests ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/main.cpp)
-  if(NOT tests)
+  if(NOT sources)
     message(STATUS "moreau: tests/${folder}/ has no test files yet, ${target} not built")
     return()
   endif()
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE moreau_test_settings Catch2::Catch2)
+  target_link_libraries(${target} PRIVATE moreau_test_settings moreau_catch_main Catch2::Catch2)
   # Unity batches: each test file alone spends most of its compile time on what they all
   # share (Catch2, Eigen, the world's instantiations). Under the sanitizers 4 physics files
-  # took 236 s of CPU one by one and 60 s as one unit. main.cpp stays alone (Catch2's main).
+  # took 236 s of CPU one by one and 60 s as one unit.
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${MOREAU_TEST_UNITY_BATCH})
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${folder}/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   catch_discover_tests(${target} TEST_PREFIX "${prefix}" PROPERTIES COST ${cost})
 endfunction()
 
@@ -86,7 +87,7 @@ foreach(mode find_package add_subdirectory)
                    -D CONFIG=$<CONFIG> "-D GENERATOR=${CMAKE_GENERATOR}" -D CXX_COMPILER=${CMAKE_CXX_COMPILER}
                    -D EXPECTED_VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
   # It configures and builds a project: one build at a time (shared with the fail tests).
-  set_tests_properties(package.${mode} PROPERTIES RESOURCE_LOCK build LABELS package)
+  set_tests_properties(package.${mode} PROPERTIES RESOURCE_LOCK build LABELS package COST 100)
 endforeach()
 
 # The determinism test compares bits: no fused multiply-add contraction there (STYLE.md §5.8).

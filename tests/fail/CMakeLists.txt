@@ -26,7 +26,9 @@ function(moreau_add_fail_test name regex)
   add_test(NAME fail.${name}
            COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${CMAKE_BINARY_DIR} -D TARGET=${target} -D CONFIG=$<CONFIG>
                    -D REGEX_FILE=${regex_file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fail_test.cmake)
-  set_tests_properties(fail.${name} PROPERTIES RESOURCE_LOCK build LABELS fail)
+  # One build at a time (the lock), so they form a serial chain of about 2 min: the highest COST
+  # makes a fresh ctest -j start the chain first, beside the other tests, not alone at the end.
+  set_tests_properties(fail.${name} PROPERTIES RESOURCE_LOCK build LABELS fail COST 100)
 endfunction()
 
 # ---------------------------------------------------------------------------------------------
