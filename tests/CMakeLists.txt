@@ -52,6 +52,9 @@ endfunction()
 
 moreau_add_catch_binary(unit moreau_unit_tests "unit." 1)
 moreau_add_catch_binary(physics moreau_physics_tests "physics." 10)
+# The longest physics tests get a COST of their own (measured seconds): read by ctest after the
+# discovered tests above, since the discovery writes their names only at build time.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)
 
 # Both Catch2 binaries as one goal (the sanitize build preset): make then compiles their units
 # side by side, where two goals on the command line are built one after the other.
