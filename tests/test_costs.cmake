@@ -18,7 +18,7 @@ foreach(entry
     "reported phase times add up to the measured wall time|30"
     "the industrial jet at 855 m/s stays on the right side of the target|22"
     "the AWJ run is reproducible from its seed|22"
-    "default AWJ scene: momentum balance within 5 percent|20")
+    "default AWJ scene, 6 seeds: mean momentum balance and force within 5 percent|60")
   string(FIND "${entry}" "|" bar REVERSE)
   string(SUBSTRING "${entry}" 0 ${bar} name)
   math(EXPR value_start "${bar} + 1")

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -135,17 +137,28 @@ TEST_CASE("the AWJ run is reproducible from its seed", "[jet][determinism]") {
   CHECK(c.sensor->forces() != a.sensor->forces());
 }
 
-// The reference scene itself (MODEL.md §7, h = 10 mm, Cv = 0): the plateau force equals the
-// momentum flux ρ S v0 v(h) within 5 % (measured 0.98), and it matches eq. 5 within 5 %.
-// About 15 s in Release; left out of the sanitizer run (CMakePresets.json).
-TEST_CASE("default AWJ scene: momentum balance within 5 percent", "[jet][physics]") {
-  const jet::jet_parameters p;
-  const auto run = jet::run_jet(p);
-  const auto r = jet::analyze(run);
-  INFO("F " << r.profile.mean_force << " N, balance " << r.momentum_balance << ", rG " << r.fit.gaussian_radius);
-  CHECK(r.momentum_balance == Approx(1.0).epsilon(0.05));
-  CHECK(r.profile.mean_force == Approx(r.force_eq5).epsilon(0.05));
-  CHECK(r.fit.correlation_percent > 95.0);
+// The reference scene itself (MODEL.md §7, h = 10 mm, Cv = 0), over an ensemble of 6 seeds:
+// the mean plateau force equals the momentum flux ρ S v0 v(h) within 5 % (MODEL.md §8.2 item 5),
+// and it matches eq. 5 within 5 %. One seed is not enough for a 5 % test: seeds 1–6 give
+// F = 42.3–47.1 N (eq. 5: 45.1 N, spread 4.6 %) and balances 0.926–1.033, so seed 1 alone
+// passed at 4.5 % and a change of rounding alone (another order of the candidate pairs) moved
+// it to 5.2 %. The mean of 6 has a spread of about 1.9 %, under half the tolerance: over two
+// such samples of 6 (both orders) the means were −0.4 % and +1.5 % off eq. 5, balances 0.984
+// and 1.003. About 6 × 7 s in Release; left out of the sanitizer run (CMakePresets.json).
+TEST_CASE("default AWJ scene, 6 seeds: mean momentum balance and force within 5 percent", "[jet][physics]") {
+  const std::array<std::uint64_t, 6> seeds{1, 2, 3, 4, 5, 6};
+  const auto e = jet::run_ensemble(jet::jet_parameters{}, seeds);
+  double balance = 0, force_over_eq5 = 0, lowest_correlation = 100;
+  for (const auto& r : e.runs) {
+    balance += r.momentum_balance / double(e.runs.size());
+    force_over_eq5 += r.profile.mean_force / r.force_eq5 / double(e.runs.size());
+    lowest_correlation = std::min(lowest_correlation, r.fit.correlation_percent);
+  }
+  INFO("F " << e.force.mean << " +- " << e.force.standard_deviation << " N, mean F / eq. 5 " << force_over_eq5
+            << ", mean balance " << balance << ", lowest correlation " << lowest_correlation << " %");
+  CHECK(balance == Approx(1.0).epsilon(0.05));
+  CHECK(force_over_eq5 == Approx(1.0).epsilon(0.05));
+  CHECK(lowest_correlation > 95.0);
 }
 
 // The industrial jet (p = 380 MPa, v0 ≈ 855 m/s, MODEL.md §7 extreme variant) on a short
@@ -172,6 +185,9 @@ TEST_CASE("the industrial jet at 855 m/s stays on the right side of the target",
   CHECK(lowest > -1e-3 * p.bead_diameter_min);
   CHECK(run.flight.unconverged_steps == 0);
   const auto r = jet::analyze(run);
-  CHECK(r.momentum_balance > 0.7);
-  CHECK(r.momentum_balance < 1.3);
+  // "Of the order of": on this short column the balance of one seed spreads widely, 0.56–0.87
+  // over seeds 1–10 (mean 0.75; the same under another order of the candidate pairs), so the
+  // bounds are 0.5 and 1.5, which a lost or a doubled impulse still breaks.
+  CHECK(r.momentum_balance > 0.5);
+  CHECK(r.momentum_balance < 1.5);
 }
