@@ -6,6 +6,7 @@
 # then ran alone at the end of the sanitized run (about 3 min with the other core idle).
 # Costs are the seconds each took under the sanitizers (ctest --preset sanitize -j1, this VM,
 # 2026-12-18; 348 s for all 160), plus 10 so that they stay above the other physics tests.
+# The default AWJ scene runs in the release run only (41 s there, six seeds): 60.
 # The fail and package tests (COST 100) still start first in the release run. A name that no
 # longer exists is ignored by ctest; keep this list in step with renamed tests.
 foreach(entry
