@@ -102,13 +102,13 @@ TEST_CASE("bounce threshold: slow approaches are inelastic, fast ones keep e", "
   {
     auto w = sphere_on_floor<defaults<double>>(law, {0, 0, 0}, 0.0, -0.05);
     w.step(dt);
-    CHECK(w.bodies().velocity[0].z() == 0.0);
+    CHECK(w.bodies().velocity[0].z() == Approx(0.0).margin(1e-14));  // to round-off (FMA: a few ulps)
   }
   {
     auto w = sphere_on_floor<defaults<double>>(law, {0, 0, -test::g}, 0.0);
     for (int k = 0; k < 1000; ++k) w.step(dt);
     CHECK(w.bodies().position[0].z() == radius);
-    CHECK(w.bodies().velocity[0].z() == 0.0);
+    CHECK(w.bodies().velocity[0].z() == Approx(0.0).margin(1e-14));
   }
 }
 

@@ -10,7 +10,7 @@ using namespace moreau;
 // 1000 polydisperse spheres (radius ratio 2) dropped from a staggered lattice into a
 // cylinder on a floor, inelastic contacts (e = 0), μ = 0.4 between spheres and on the floor,
 // frictionless tube wall (so the floor carries the whole weight: no Janssen effect).
-// Settled at tolerance 1e-3, then measured at 1e-4: the floor reaction equals the weight,
+// Settled at tolerance 1e-3 until at rest, then measured at 1e-4: the floor reaction equals the weight,
 // both convergence families are below tolerance, and the total energy (kinetic + gravity)
 // never grows by more than the solver tolerance allows (1e-3 tol relative, per step).
 // IQS never pushes an overlap back out, so the residual velocities of the settling solves
@@ -47,10 +47,19 @@ TEST_CASE("a random pile of 1000 polydisperse spheres settles: floor reaction = 
     max_gain_over_tol = std::max(max_gain_over_tol, (e - energy) / energy_scale / tol);
     energy = e;
   };
-  for (int k = 0; k < 500; ++k) {
+  // Settled means at rest, not a fixed number of steps. When the last rearrangements happen
+  // depends on the rounding of every solve (another instruction set, another order of the
+  // candidate pairs): after a fixed 550 steps KE/|E| was 5.4e-6 in this build and 1.4e-5 in
+  // one with fused multiply-adds, caught in a late collapse. Both then creep down slowly
+  // (KE/|E| 4.9e-6 and 4.0e-6 after 1 000 steps, 2.4e-6 and 2.7e-6 after 4 000, one sweep a
+  // step): so at least 500 steps, then until KE < 5e-6 |E|, half the bound checked below.
+  int settle_steps = 0;
+  for (; settle_steps < 500 || (settle_steps < 3000 && w.kinetic_energy() >= 5e-6 * energy_scale); ++settle_steps) {
     w.step(dt);
     track_energy();
   }
+  INFO("settled after " << settle_steps << " steps");
+  REQUIRE(w.kinetic_energy() < 5e-6 * energy_scale);
   tol = w.parameters().solver.tolerance = 1e-4;
   double reaction = 0;
   const int averaging_steps = 20;
