@@ -20,7 +20,7 @@ double bounce(contact::impact form, double restitution, double gap0, double v, i
 
 // IQS: a touching sphere stops dead in one step, p_n = m v: v_n = 0 to round-off. Not exactly
 // 0.0: with fused multiply-adds (-march=native on an FMA machine) v + w p rounds once and leaves
-// a few ulps of v (measured −1e-17 m/s from 2 m/s).
+// a few ulps of v (measured +1.3e-17 m/s from 2 m/s).
 TEST_CASE("inelastic impact: v_n = 0 after one step", "[nscd][impact]") {
   CHECK(bounce<defaults<double>>(contact::impact::inelastic, 0.0, 0.0, 2.0) == Approx(0.0).margin(1e-14));
   CHECK(bounce<test::frictionless_config>(contact::impact::inelastic, 0.0, 0.0, 2.0) == Approx(0.0).margin(1e-14));
