@@ -10,9 +10,9 @@ using namespace moreau;
 // 1000 polydisperse spheres (radius ratio 2) dropped from a staggered lattice into a
 // cylinder on a floor, inelastic contacts (e = 0), μ = 0.4 between spheres and on the floor,
 // frictionless tube wall (so the floor carries the whole weight: no Janssen effect).
-// Settled at tolerance 1e-3 until at rest, then measured at 1e-4: the floor reaction equals the weight,
-// both convergence families are below tolerance, and the total energy (kinetic + gravity)
-// never grows by more than the solver tolerance allows (1e-3 tol relative, per step).
+// Settled at tolerance 1e-3 until at rest, then measured at 1e-4: the floor reaction equals
+// the weight, both convergence families are below tolerance, and the total energy (kinetic +
+// gravity) never grows by more than the solver tolerance allows (1e-3 tol relative, per step).
 // IQS never pushes an overlap back out, so the residual velocities of the settling solves
 // (tolerance 1e-3) leave overlaps of ~0.2 % of a radius; they are bounded at 0.5 %.
 TEST_CASE("a random pile of 1000 polydisperse spheres settles: floor reaction = weight", "[nscd][pile]") {
@@ -51,8 +51,9 @@ TEST_CASE("a random pile of 1000 polydisperse spheres settles: floor reaction = 
   // depends on the rounding of every solve (another instruction set, another order of the
   // candidate pairs): after a fixed 550 steps KE/|E| was 5.4e-6 in this build and 1.4e-5 in
   // one with fused multiply-adds, caught in a late collapse. Both then creep down slowly
-  // (KE/|E| 4.9e-6 and 4.0e-6 after 1 000 steps, 2.4e-6 and 2.7e-6 after 4 000, one sweep a
-  // step): so at least 500 steps, then until KE < 5e-6 |E|, half the bound checked below.
+  // (KE/|E| 6.5e-6 and 4.0e-6 after 1 000 steps, 2.4e-6 and 2.7e-6 after 3 900, one sweep a
+  // step): so at least 500 steps, then until KE < 5e-6 |E|, half the bound checked below
+  // (reached after 1 082 and 817 steps).
   int settle_steps = 0;
   for (; settle_steps < 500 || (settle_steps < 3000 && w.kinetic_energy() >= 5e-6 * energy_scale); ++settle_steps) {
     w.step(dt);
