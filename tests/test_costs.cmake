@@ -9,20 +9,23 @@
 # The default AWJ scene runs in the release run only (41 s there, six seeds): 60.
 # The fail and package tests (COST 100) still start first in the release run. A name that no
 # longer exists is ignored by ctest; keep this list in step with renamed tests.
-foreach(entry
-    "polyhedral jet: grains in the sample, target impulse = sample momentum|60"
-    "over-relaxed NLGS keeps every impulse in the Coulomb cone|54"
-    "the AWJ model on a short column: momentum balance and a Gaussian footprint|53"
-    "Hertz-Mindlin and NSCD agree on a settled pile|53"
-    "the AWJ model at h = 0 does not clog, and the target field VTK series lines up|52"
-    "projected Jacobi reaches the Gauss-Seidel solution on a settled pile|47"
-    "reported phase times add up to the measured wall time|30"
-    "the industrial jet at 855 m/s stays on the right side of the target|22"
-    "the AWJ run is reproducible from its seed|22"
-    "default AWJ scene, 6 seeds: mean momentum balance and force within 5 percent|60")
-  string(FIND "${entry}" "|" bar REVERSE)
-  string(SUBSTRING "${entry}" 0 ${bar} name)
-  math(EXPR value_start "${bar} + 1")
-  string(SUBSTRING "${entry}" ${value_start} -1 cost)
-  set_tests_properties("physics.${name}" PROPERTIES COST ${cost})
-endforeach()
+set_tests_properties("physics.polyhedral jet: grains in the sample, target impulse = sample momentum"
+                     PROPERTIES COST 60)
+set_tests_properties("physics.over-relaxed NLGS keeps every impulse in the Coulomb cone"
+                     PROPERTIES COST 54)
+set_tests_properties("physics.the AWJ model on a short column: momentum balance and a Gaussian footprint"
+                     PROPERTIES COST 53)
+set_tests_properties("physics.Hertz-Mindlin and NSCD agree on a settled pile"
+                     PROPERTIES COST 53)
+set_tests_properties("physics.the AWJ model at h = 0 does not clog, and the target field VTK series lines up"
+                     PROPERTIES COST 52)
+set_tests_properties("physics.projected Jacobi reaches the Gauss-Seidel solution on a settled pile"
+                     PROPERTIES COST 47)
+set_tests_properties("physics.reported phase times add up to the measured wall time"
+                     PROPERTIES COST 30)
+set_tests_properties("physics.the industrial jet at 855 m/s stays on the right side of the target"
+                     PROPERTIES COST 22)
+set_tests_properties("physics.the AWJ run is reproducible from its seed"
+                     PROPERTIES COST 22)
+set_tests_properties("physics.default AWJ scene, 6 seeds: mean momentum balance and force within 5 percent"
+                     PROPERTIES COST 60)
