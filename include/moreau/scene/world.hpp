@@ -36,6 +36,7 @@
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
 #include <moreau/core/morton.hpp>
+#include <moreau/core/prefetch.hpp>
 #include <moreau/core/random.hpp>
 #include <moreau/integrators/explicit_integrators.hpp>
 #include <moreau/particles/body_store.hpp>
@@ -92,6 +93,10 @@ template <class Config> class world {
 
   static constexpr std::uint32_t wall_bit = wall_set<scalar>::wall_bit;
   static constexpr std::uint32_t cylinder_bit = wall_set<scalar>::cylinder_bit;
+  // How many contacts ahead the memory in body order is prefetched (a random place in a tile).
+  static constexpr std::size_t prefetch_ahead = 8;
+  // The partner of an empty slot of the contact memory; no body or wall has it.
+  static constexpr std::uint32_t no_contact = std::numeric_limits<std::uint32_t>::max();
 
   /// Runtime numbers of a world, SI units (scene/world_definition.hpp).
   using definition = world_definition<Config>;
@@ -458,7 +463,7 @@ template <class Config> class world {
     // the next step are taken there (so inside the solve time), not in one more pass over the
     // records. The velocities are the same, so are the results, bit for bit.
     interpenetration_sums pen;
-    previous_.resize(records_.size());
+    lay_out_memory();
     auto at_check = [&](std::size_t k, const impulse_type& u) {
       if (k == 0) pen = {};  // a new check: only the last one counts
       if constexpr (record_type::has_tangent)
@@ -523,6 +528,7 @@ template <class Config> class world {
     std::size_t w = 0;
     for (std::size_t k = 0; k < previous_.size(); ++k) {
       previous_contact p = previous_[k];
+      if (p.partner == no_contact) continue;
       const std::uint32_t a = new_slot_[p.a];
       if (a == removed_slot) continue;
       p.a = a;
@@ -535,6 +541,7 @@ template <class Config> class world {
       previous_[w++] = p;
     }
     previous_.resize(w);
+    previous_by_body_ = false;
     records_.clear();
     info_.clear();
   }
@@ -552,9 +559,15 @@ template <class Config> class world {
     }
   }
 
-  // CSR of last step's contacts by body a: previous_start_[a] .. previous_start_[a+1].
+  // Last step's contacts by body a: previous_start_[a] .. previous_start_[a+1] indexes
+  // previous_ itself when its memory was laid out in body order (lay_out_memory), else
+  // previous_sorted_, a CSR built here.
   void index_previous() {
     const std::size_t n = bodies_.size();
+    if (previous_by_body_) {  // bodies added since have no memory
+      if (previous_start_.size() < n + 1) previous_start_.resize(n + 1, previous_start_.back());
+      return;
+    }
     previous_start_.assign(n + 2, 0);
     for (const auto& p : previous_) ++previous_start_[p.a + 2];
     for (std::size_t i = 2; i < n + 2; ++i) previous_start_[i] += previous_start_[i - 1];
@@ -563,6 +576,11 @@ template <class Config> class world {
   }
 
   [[nodiscard]] const previous_contact* find_previous(std::uint32_t a, std::uint32_t partner) const noexcept {
+    if (previous_by_body_) {
+      for (std::uint32_t k = previous_start_[a]; k < previous_start_[a + 1]; ++k)
+        if (previous_[k].partner == partner) return &previous_[k];
+      return nullptr;
+    }
     for (std::uint32_t k = previous_start_[a]; k < previous_start_[a + 1]; ++k) {
       const previous_contact& p = previous_[previous_sorted_[k]];
       if (p.partner == partner) return &p;
@@ -616,7 +634,20 @@ template <class Config> class world {
       problem.spin = spin_;
       free_view.spin = free_spin_;
     }
-    for (const detected_contact& d : detected_) {
+    // When the shuffle sorted the contacts by body, each record leaves its memory at its slot in
+    // that order (lay_out_memory), and a slot the law leaves out is marked empty.
+    memory_slot_.clear();
+    unused_slots_.clear();
+    std::span<const std::uint32_t> body_slot;
+    if constexpr (solver_type::order::is_shuffled)
+      if (shuffle_contacts_.sorted_by_body()) body_slot = shuffle_contacts_.body_slot();
+    for (std::size_t i = 0; i < detected_.size(); ++i) {
+      const detected_contact& d = detected_[i];
+      if (previous_by_body_ && i + prefetch_ahead < detected_.size()) {
+        const previous_contact* next = previous_.data() + previous_start_[detected_[i + prefetch_ahead].a];
+        prefetch_for_read(next);
+        prefetch_for_read(next + 1);
+      }
       const bool is_wall = (d.partner & wall_bit) != 0;
       const std::uint32_t a = d.a;
       const std::uint32_t b = is_wall ? wall_body : d.partner;
@@ -627,7 +658,10 @@ template <class Config> class world {
       const vec3<scalar> vb = is_wall ? vec3<scalar>::Zero() : bodies_.velocity[b];
       const double u_n_begin = double((bodies_.velocity[a] - vb).dot(g.normal));
       double bias = 0;
-      if (!law::normal_bias(pair, def_.contact_law, double(g.gap), u_n_begin, inv_dt, bias)) continue;
+      if (!law::normal_bias(pair, def_.contact_law, double(g.gap), u_n_begin, inv_dt, bias)) {
+        if (!body_slot.empty()) unused_slots_.push_back(body_slot[i]);
+        continue;
+      }
 
       record_type c{};
       c.a = a;
@@ -660,6 +694,7 @@ template <class Config> class world {
         c.impulse = prev ? warm_scale * prev->memory.impulse : scalar(0);
       }
       records_.push_back(c);
+      if (!body_slot.empty()) memory_slot_.push_back(body_slot[i]);
       const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);
       info_.push_back({a, d.partner, g.gap, r_local});
       // q_α = H_αᵀ v_free + bias e_N, from the velocities before any impulse.
@@ -682,6 +717,28 @@ template <class Config> class world {
     double max_ratio = 0;
     double sum_ratio = 0;
   };
+  // Where this step's records leave their memory for the next one, once assemble() has read
+  // last step's. In body order when the shuffle sorted the contacts by body: record k writes
+  // slot memory_slot_[k], so the next step finds a body's contacts side by side, and the writes
+  // of one shuffled tile stay within that tile's range. In record order otherwise (up to
+  // `shuffle_tile` contacts, or a fixed order), indexed by index_previous() at the next step.
+  // At 1e5 bodies the body-order lookup reads neighbouring entries where the other read a
+  // random one of 15 MB (benchmarks/README.md).
+  void lay_out_memory() {
+    if constexpr (solver_type::order::is_shuffled) {
+      if (shuffle_contacts_.sorted_by_body()) {
+        previous_.resize(detected_.size());
+        for (const std::uint32_t k : unused_slots_) previous_[k].partner = no_contact;
+        const auto start = shuffle_contacts_.body_start();
+        previous_start_.assign(start.begin(), start.end());
+        previous_by_body_ = true;
+        return;
+      }
+    }
+    previous_.resize(records_.size());
+    previous_by_body_ = false;
+  }
+
   void measure_and_remember(std::size_t k, scalar u_n, scalar dt, scalar theta, interpenetration_sums& sums) {
     const scalar g_end = info_[k].gap + theta * dt * u_n;
     const double ratio = double(std::max(scalar(0), -g_end) / info_[k].local_radius);
@@ -849,16 +906,20 @@ template <class Config> class world {
 
   void remember_contacts() {
     previous_.resize(records_.size());
+    previous_by_body_ = false;
     for (std::size_t k = 0; k < records_.size(); ++k) remember_contact(k);
   }
   void remember_contact(std::size_t k) {
-    previous_[k].a = info_[k].a;
-    previous_[k].partner = info_[k].partner;
+    if (previous_by_body_ && k + prefetch_ahead < memory_slot_.size())
+      prefetch_for_write(previous_.data() + memory_slot_[k + prefetch_ahead]);
+    previous_contact& p = previous_[previous_by_body_ ? memory_slot_[k] : k];
+    p.a = info_[k].a;
+    p.partner = info_[k].partner;
     if constexpr (is_compliant) {
-      previous_[k].memory.tangential_history = records_[k].tangential_history;
+      p.memory.tangential_history = records_[k].tangential_history;
     } else {
-      previous_[k].memory.impulse = records_[k].impulse;
-      if constexpr (record_type::has_tangent) previous_[k].memory.t = records_[k].tangent.t;
+      p.memory.impulse = records_[k].impulse;
+      if constexpr (record_type::has_tangent) p.memory.t = records_[k].tangent.t;
     }
   }
 
@@ -887,6 +948,9 @@ template <class Config> class world {
   std::vector<previous_contact> previous_;
   std::vector<std::uint32_t> previous_start_;
   std::vector<std::uint32_t> previous_sorted_;
+  bool previous_by_body_ = false;             // previous_ in body order (lay_out_memory)
+  std::vector<std::uint32_t> memory_slot_;    // record k's slot in previous_ when in body order
+  std::vector<std::uint32_t> unused_slots_;   // detected contacts the law left out, those slots
   std::vector<std::uint32_t> new_slot_;
 
   // Explicit integrators: forces and torques of the current state.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <moreau/core/random.hpp>
@@ -44,6 +45,7 @@ template <class Item> class tiled_shuffle {
   template <class BodyOf>
   void operator()(std::vector<Item>& items, std::size_t body_count, BodyOf&& body, split_mix64& rng) {
     const std::size_t n = items.size();
+    tiled_ = false;
     if (n <= shuffle_tile) {
       moreau::shuffle(items.begin(), n, rng);
       return;
@@ -64,27 +66,43 @@ template <class Item> class tiled_shuffle {
     by_body_.resize(n);
     for (std::size_t k = 0; k < n; ++k) by_body_[start_[body_[k]]++] = static_cast<std::uint32_t>(k);
 
+    // The fill left start_[b] at the end of body b's range: shift it back to the starts.
+    for (std::size_t i = body_count; i > 0; --i) start_[i] = start_[i - 1];
+    start_[0] = 0;
+
     const std::size_t tiles = (n + shuffle_tile - 1) / shuffle_tile;
     tile_order_.resize(tiles);
     for (std::size_t t = 0; t < tiles; ++t) tile_order_[t] = t;
     moreau::shuffle(tile_order_.begin(), tiles, rng);
-    std::vector<std::uint32_t>& order = body_;  // the body ids are no longer needed
-    auto out = order.begin();
+    // The shuffle permutes body-order positions (a Fisher–Yates swap does not look at the
+    // values, so the permutation is the one it drew on the item indices before).
+    std::vector<std::uint32_t>& slot = body_;  // the body ids are no longer needed
+    auto out = slot.begin();
     for (const std::size_t t : tile_order_) {
       const std::size_t first = t * shuffle_tile, size = std::min(shuffle_tile, n - first);
-      const auto tile = std::copy_n(by_body_.begin() + std::ptrdiff_t(first), size, out);
+      for (std::size_t k = 0; k < size; ++k) out[std::ptrdiff_t(k)] = static_cast<std::uint32_t>(first + k);
       moreau::shuffle(out, size, rng);
-      out = tile;
+      out += std::ptrdiff_t(size);
     }
     moved_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) moved_[k] = items[order[k]];
+    for (std::size_t k = 0; k < n; ++k) moved_[k] = items[by_body_[slot[k]]];
     items.swap(moved_);
+    tiled_ = true;
   }
 
+  /// Did the last call sort by body (more than `shuffle_tile` items)? Only then are the two
+  /// views below valid.
+  [[nodiscard]] bool sorted_by_body() const noexcept { return tiled_; }
+  /// Item k of the new order sat at body_slot()[k] in the list sorted by body.
+  [[nodiscard]] std::span<const std::uint32_t> body_slot() const noexcept { return body_; }
+  /// Body b's items took slots body_start()[b] .. body_start()[b + 1] of that list.
+  [[nodiscard]] std::span<const std::uint32_t> body_start() const noexcept { return start_; }
+
  private:
-  std::vector<std::uint32_t> start_;
-  std::vector<std::uint32_t> body_;     // body of each item, then the permutation
+  std::vector<std::uint32_t> start_;    // counts, then the start of each body in body order
+  std::vector<std::uint32_t> body_;     // body of each item, then its slot in body order
   std::vector<std::uint32_t> by_body_;  // item indices in body order
+  bool tiled_ = false;
   std::vector<std::size_t> tile_order_;
   std::vector<Item> moved_;
 };

@@ -245,3 +245,105 @@ TEST_CASE("interpenetration is reported without a visiting solver too", "[scene]
   REQUIRE(rep.contacts == 5);
   check_interpenetration_report(w, dt);
 }
+
+namespace {
+// World impulse of every contact on the body of smaller id, keyed by the pair of ids (a wall:
+// the complement of its key), so that it survives renumbering.
+template <class W> std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> impulses_by_ids(const W& w) {
+  std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> out;
+  for (std::size_t k = 0; k < w.contacts().size(); ++k) {
+    const auto& info = w.contact_infos()[k];
+    const vec3<double> p = W::world_impulse(w.contacts()[k]);
+    const std::uint64_t ia = w.bodies().id[info.a];
+    const bool wall = (info.partner & W::wall_bit) != 0;
+    const std::uint64_t ib = wall ? ~std::uint64_t(info.partner) : w.bodies().id[info.partner];
+    if (ia < ib) out[{ia, ib}] = p; else out[{ib, ia}] = -p;
+  }
+  return out;
+}
+}  // namespace
+
+// Past `solvers::order::shuffle_tile` detected contacts the shuffle sorts them by body, and
+// the world lays the memory out in that order instead of the records' (one slot per detected
+// contact; a slot the law leaves out is marked empty). Every persistent contact must still
+// find its own impulse, after a removal (which renumbers the memory) and after an addition
+// (a body the memory does not know). A square layer of 40 × 40 spheres on a floor, pushed
+// against a wall by gravity tilted along x: the chains along x carry growing impulses, and
+// the rows along y stand 2 % of r apart, inside the alert distance, so Newton's law leaves
+// those 1 560 detected pairs out: 4 760 detected contacts, 3 200 in the problem.
+TEST_CASE("the warm start laid out in body order finds every contact's impulse", "[scene][warm_start]") {
+  using W = world<defaults<double>>;
+  // The contacts start closed by 1e-6 r, so that none opens by round-off (Newton's law would
+  // then leave it out of the step); the law does not push overlaps apart.
+  const double r = 0.01, overlap = 1e-8;
+  W w{{.gravity = {-2.0, 0.0, -9.81},
+       .contact_law = {.friction = 0.3, .form = contact::impact::newton},
+       .solver = {.tolerance = 1e-8, .sweeps_per_check = 10, .max_checks = 1000}}};
+  const auto m = w.add_material({.density = 1000});
+  const auto floor = w.add(boundaries::plane<double>{}, m);
+  w.add(boundaries::plane<double>{.point = {-r, 0, 0}, .normal = {1, 0, 0}}, m);
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j)
+      w.add_body({r}, {.position = {(2 * r - overlap) * i - overlap, 2.02 * r * j, r - overlap}, .material = m});
+  const double dt = 1e-4;
+  for (int k = 0; k < 20; ++k) w.step(dt);
+  REQUIRE(w.last_report().contacts == 3200);
+
+  // One sweep relaxed by ω = 1e-9 leaves each impulse where its warm start put it.
+  const auto relaxed_step = [&] {
+    auto& s = w.parameters().solver;
+    const auto solved = s;
+    s.relaxation = 1e-9;
+    s.sweeps_per_check = 1;
+    s.max_checks = 1;
+    w.step(dt);
+    s = solved;
+  };
+  const auto check_kept = [](const auto& before, const auto& after) {
+    double largest = 0;
+    for (const auto& [pair, p] : before) largest = std::max(largest, p.norm());
+    int kept = 0;
+    for (const auto& [pair, p] : after) {
+      const auto it = before.find(pair);
+      if (it == before.end()) continue;
+      ++kept;
+      CHECK((p - it->second).norm() < 1e-7 * it->second.norm() + 1e-12 * largest);
+    }
+    return kept;
+  };
+  const auto solved = impulses_by_ids(w);
+  double chain_max = 0;  // the chains along x are loaded
+  for (const auto& [pair, p] : solved) chain_max = std::max(chain_max, std::abs(p.x()));
+  CHECK(chain_max > 0.1 * 2.0 * (1000 * 4.0 / 3.0 * math::pi<double> * r * r * r) * dt);
+  relaxed_step();
+  CHECK(check_kept(solved, impulses_by_ids(w)) == 3200);
+
+  // Removal: one body in seven, and its contacts with it.
+  w.step(dt);
+  const auto before_removal = impulses_by_ids(w);
+  const std::size_t removed = w.remove_bodies_if_not([](std::size_t slot) { return slot % 7 != 3; });
+  REQUIRE(removed == 229);
+  w.step(dt);  // from the memory in record order, then laid out by body again
+  const auto after_removal = impulses_by_ids(w);
+  relaxed_step();
+  CHECK(check_kept(after_removal, impulses_by_ids(w)) > int(0.95 * double(after_removal.size())));
+  int persistent = 0;
+  for (const auto& [pair, p] : after_removal) persistent += before_removal.count(pair) ? 1 : 0;
+  CHECK(persistent > 2500);
+
+  // Addition: a sphere on the floor away from the layer, in a slot the memory has no start for.
+  w.step(dt);
+  const auto before_addition = impulses_by_ids(w);
+  w.add_body({r}, {.position = {20 * r, 2.02 * r * 45, r}, .material = m});
+  const std::uint32_t added = static_cast<std::uint32_t>(w.body_count() - 1);
+  relaxed_step();
+  CHECK(check_kept(before_addition, impulses_by_ids(w)) == int(before_addition.size()));
+  int on_floor = 0;
+  for (std::size_t k = 0; k < w.contacts().size(); ++k) {
+    if (w.contact_infos()[k].a != added) continue;
+    REQUIRE(w.touches(k, floor));
+    ++on_floor;
+    CHECK(std::abs(w.contacts()[k].impulse[0]) < 1e-6 * 9.81 * dt / w.bodies().inverse_mass[added]);  // no warm start
+  }
+  CHECK(on_floor == 1);
+}
