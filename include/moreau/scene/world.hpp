@@ -638,16 +638,29 @@ template <class Config> class world {
     // that order (lay_out_memory), and a slot the law leaves out is marked empty.
     memory_slot_.clear();
     unused_slots_.clear();
-    std::span<const std::uint32_t> body_slot;
+    // Past one tile the shuffle leaves detected_ in place and lists its order: its entries are
+    // read at random places of a tile, prefetched two distances ahead (the entry, then the
+    // memory of its body, whose index is in the entry).
+    std::span<const std::uint32_t> body_slot, order;
     if constexpr (solver_type::order::is_shuffled)
-      if (shuffle_contacts_.sorted_by_body()) body_slot = shuffle_contacts_.body_slot();
-    for (std::size_t i = 0; i < detected_.size(); ++i) {
-      const detected_contact& d = detected_[i];
-      if (previous_by_body_ && i + prefetch_ahead < detected_.size()) {
-        const previous_contact* next = previous_.data() + previous_start_[detected_[i + prefetch_ahead].a];
+      if (shuffle_contacts_.sorted_by_body()) {
+        body_slot = shuffle_contacts_.body_slot();
+        order = shuffle_contacts_.order();
+      }
+    const std::size_t detected = detected_.size();
+    for (std::size_t i = 0; i < detected; ++i) {
+      if (!order.empty() && i + 2 * prefetch_ahead < detected) {
+        const detected_contact* ahead = detected_.data() + order[i + 2 * prefetch_ahead];
+        prefetch_for_read(ahead);
+        prefetch_for_read(reinterpret_cast<const char*>(ahead) + sizeof(detected_contact) - 1);
+      }
+      if (previous_by_body_ && i + prefetch_ahead < detected) {
+        const std::size_t j = order.empty() ? i + prefetch_ahead : order[i + prefetch_ahead];
+        const previous_contact* next = previous_.data() + previous_start_[detected_[j].a];
         prefetch_for_read(next);
         prefetch_for_read(next + 1);
       }
+      const detected_contact& d = order.empty() ? detected_[i] : detected_[order[i]];
       const bool is_wall = (d.partner & wall_bit) != 0;
       const std::uint32_t a = d.a;
       const std::uint32_t b = is_wall ? wall_body : d.partner;

@@ -40,8 +40,9 @@ inline constexpr std::size_t shuffle_tile = 4096;
 /// after it, which is what the scramble is for.
 template <class Item> class tiled_shuffle {
  public:
-  /// Permutes `items` (whose buffer it may exchange for one of its own); `body(item)` is its
-  /// body slot, below `body_count`.
+  /// Draws the order of `items`; `body(item)` is its body slot, below `body_count`. Up to
+  /// `shuffle_tile` items it permutes them in place. Past that they stay where they are and
+  /// order() lists them in the new order (sorted_by_body() says which).
   template <class BodyOf>
   void operator()(std::vector<Item>& items, std::size_t body_count, BodyOf&& body, split_mix64& rng) {
     const std::size_t n = items.size();
@@ -51,11 +52,8 @@ template <class Item> class tiled_shuffle {
       return;
     }
     // The permutation is drawn on 4-byte indices (cache resident: 1.3 MB each at 3.2e5
-    // contacts) and the items then move once, by a gather. Sorting the items themselves, copying
-    // them out tile by tile and swapping them within the tile read every 56-byte contact four
-    // times and wrote it three times; now it is read twice (its body, then the gather) and
-    // written once. Same permutation, same draws. Alternating A/B on the contacts of the 1e5
-    // layer: 146–184 → 133–174 ns per body.
+    // contacts), and the items do not move: the caller reads them through order(), which saves
+    // a gather of every 56-byte contact (a read at a random place of its tile and a write).
     start_.assign(body_count + 1, 0);
     body_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -84,14 +82,16 @@ template <class Item> class tiled_shuffle {
       moreau::shuffle(out, size, rng);
       out += std::ptrdiff_t(size);
     }
-    moved_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) moved_[k] = items[by_body_[slot[k]]];
-    items.swap(moved_);
+    order_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) order_[k] = by_body_[slot[k]];
     tiled_ = true;
   }
 
-  /// Did the last call sort by body (more than `shuffle_tile` items)? Only then are the two
-  /// views below valid.
+  /// Past one tile, the k-th item of the new order is items[order()[k]].
+  [[nodiscard]] std::span<const std::uint32_t> order() const noexcept { return order_; }
+
+  /// Did the last call sort by body (more than `shuffle_tile` items)? Only then are order()
+  /// and the two views below valid.
   [[nodiscard]] bool sorted_by_body() const noexcept { return tiled_; }
   /// Item k of the new order sat at body_slot()[k] in the list sorted by body.
   [[nodiscard]] std::span<const std::uint32_t> body_slot() const noexcept { return body_; }
@@ -104,7 +104,7 @@ template <class Item> class tiled_shuffle {
   std::vector<std::uint32_t> by_body_;  // item indices in body order
   bool tiled_ = false;
   std::vector<std::size_t> tile_order_;
-  std::vector<Item> moved_;
+  std::vector<std::uint32_t> order_;    // item index of each position of the new order
 };
 
 }  // namespace moreau::solvers::order

@@ -35,6 +35,7 @@ TEST_CASE("tiled shuffle: up to one tile it is the plain Fisher-Yates permutatio
   shuffle(a, 500, body_of, r1);
   moreau::shuffle(b.begin(), b.size(), r2);
   CHECK(a == b);
+  CHECK(!shuffle.sorted_by_body());  // no body order to lay a memory out by
 }
 
 TEST_CASE("tiled shuffle: a permutation made of whole tiles of the body order, each scrambled", "[solvers][order]") {
@@ -49,10 +50,15 @@ TEST_CASE("tiled shuffle: a permutation made of whole tiles of the body order, e
   std::vector<std::size_t> tile_of(n);
   for (std::size_t r = 0; r < n; ++r) tile_of[sorted[r].id] = r / tile;
 
-  auto out = input;
+  // Past one tile the items stay in place and order() lists the new order.
+  auto in_place = input;
   split_mix64 rng(7);
   solvers::order::tiled_shuffle<item> shuffle;
-  shuffle(out, bodies, body_of, rng);
+  shuffle(in_place, bodies, body_of, rng);
+  CHECK(in_place == input);
+  REQUIRE(shuffle.order().size() == n);
+  std::vector<item> out(n);
+  for (std::size_t k = 0; k < n; ++k) out[k] = input[shuffle.order()[k]];
 
   // Every item exactly once.
   std::vector<int> seen(n, 0);
@@ -75,10 +81,27 @@ TEST_CASE("tiled shuffle: a permutation made of whole tiles of the body order, e
   for (std::size_t k = 1; k < n; ++k) ascending += out[k].body >= out[k - 1].body;
   CHECK(double(ascending) / double(n - 1) == Approx(0.5).margin(0.02));
 
+  // The views the world lays the contact memory out by: item k of the output sat at
+  // body_slot()[k] of the stable body order, and body b's items fill body_start()[b] ..
+  // body_start()[b + 1] of it.
+  REQUIRE(shuffle.sorted_by_body());
+  REQUIRE(shuffle.body_slot().size() == n);
+  std::size_t slot_matches = 0;
+  for (std::size_t k = 0; k < n; ++k) slot_matches += sorted[shuffle.body_slot()[k]] == out[k];
+  CHECK(slot_matches == n);
+  const auto start = shuffle.body_start();
+  REQUIRE(start.size() == bodies + 1);
+  CHECK(start[0] == 0);
+  CHECK(start[bodies] == n);
+  std::size_t in_range = 0;
+  for (std::uint32_t b = 0; b < bodies; ++b)
+    for (std::uint32_t r = start[b]; r < start[b + 1]; ++r) in_range += sorted[r].body == b;
+  CHECK(in_range == n);
+
   // Reproducible from the seed, and a fresh state of the scratch buffers changes nothing.
   auto again = input;
   split_mix64 rng2(7);
   solvers::order::tiled_shuffle<item> other;
   other(again, bodies, body_of, rng2);
-  CHECK(again == out);
+  CHECK(std::equal(other.order().begin(), other.order().end(), shuffle.order().begin(), shuffle.order().end()));
 }
