@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include <moreau/moreau.hpp>
@@ -317,6 +318,35 @@ TEST_CASE("the warm start laid out in body order finds every contact's impulse",
   CHECK(chain_max > 0.1 * 2.0 * (1000 * 4.0 / 3.0 * math::pi<double> * r * r * r) * dt);
   relaxed_step();
   CHECK(check_kept(solved, impulses_by_ids(w)) == 3200);
+
+  // A contact that opens leaves the problem, and its slot is marked empty: closed again two
+  // steps later, it starts from zero, not from the impulse its slot held before it opened.
+  const std::uint32_t a = 20 * 40 + 20, b = 21 * 40 + 20;  // neighbours along x, mid-chain
+  const auto normal_impulse_ab = [&]() -> std::optional<double> {
+    for (std::size_t k = 0; k < w.contacts().size(); ++k)
+      if (w.contact_infos()[k].a == a && w.contact_infos()[k].partner == b) return w.contacts()[k].impulse[0];
+    return std::nullopt;
+  };
+  const auto quench = [&] {
+    for (auto& v : w.bodies().velocity) v.setZero();
+    for (auto& v : w.bodies().angular_velocity) v.setZero();
+    w.bodies_changed();
+  };
+  w.step(dt);
+  const auto loaded = normal_impulse_ab();
+  REQUIRE(loaded);
+  REQUIRE(*loaded > 0);
+  const vec3<double> home = w.bodies().position[b];
+  w.bodies().position[b].x() += 0.01 * r;  // a gap of 1 % of r, inside the alert distance
+  quench();
+  w.step(dt);
+  CHECK(!normal_impulse_ab());
+  w.bodies().position[b] = home;
+  quench();
+  relaxed_step();
+  const auto reclosed = normal_impulse_ab();
+  REQUIRE(reclosed);
+  CHECK(std::abs(*reclosed) < 1e-6 * *loaded);
 
   // Removal: one body in seven, and its contacts with it.
   w.step(dt);
