@@ -7,22 +7,20 @@
 
 namespace moreau {
 
-/// The cache line holding p will be read soon.
-inline void prefetch_for_read(const void* p) noexcept {
+namespace detail {
+template <int ForWrite> inline void prefetch(const void* p) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p, 0, 3);
+  __builtin_prefetch(p, ForWrite, 3);
 #else
   (void)p;
 #endif
 }
+}  // namespace detail
+
+/// The cache line holding p will be read soon.
+inline void prefetch_for_read(const void* p) noexcept { detail::prefetch<0>(p); }
 
 /// The cache line holding p will be written soon.
-inline void prefetch_for_write(const void* p) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p, 1, 3);
-#else
-  (void)p;
-#endif
-}
+inline void prefetch_for_write(const void* p) noexcept { detail::prefetch<1>(p); }
 
 }  // namespace moreau

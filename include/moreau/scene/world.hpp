@@ -634,13 +634,12 @@ template <class Config> class world {
       problem.spin = spin_;
       free_view.spin = free_spin_;
     }
-    // When the shuffle sorted the contacts by body, each record leaves its memory at its slot in
-    // that order (lay_out_memory), and a slot the law leaves out is marked empty.
+    // Past one tile the shuffle sorted the contacts by body: each record leaves its memory at its
+    // slot in that order (lay_out_memory), a slot the law leaves out is marked empty, and
+    // detected_ stays in place, read through the shuffle's order at random places of a tile,
+    // prefetched two distances ahead (the entry, then the memory of its body, named in the entry).
     memory_slot_.clear();
     unused_slots_.clear();
-    // Past one tile the shuffle leaves detected_ in place and lists its order: its entries are
-    // read at random places of a tile, prefetched two distances ahead (the entry, then the
-    // memory of its body, whose index is in the entry).
     std::span<const std::uint32_t> body_slot, order;
     if constexpr (solver_type::order::is_shuffled)
       if (shuffle_contacts_.sorted_by_body()) {

@@ -15,6 +15,21 @@ namespace {
 struct fixed_order : defaults<double> {
   using solver = solvers::nonlinear_gauss_seidel<solvers::criteria::qm16, solvers::order::fixed>;
 };
+
+// World impulse of every contact on the body of smaller id, keyed by the pair of ids (a wall:
+// the complement of its key), so that it survives renumbering.
+template <class W> std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> impulses_by_ids(const W& w) {
+  std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> out;
+  for (std::size_t k = 0; k < w.contacts().size(); ++k) {
+    const auto& info = w.contact_infos()[k];
+    const vec3<double> p = W::world_impulse(w.contacts()[k]);
+    const std::uint64_t ia = w.bodies().id[info.a];
+    const bool wall = (info.partner & W::wall_bit) != 0;
+    const std::uint64_t ib = wall ? ~std::uint64_t(info.partner) : w.bodies().id[info.partner];
+    if (ia < ib) out[{ia, ib}] = p; else out[{ib, ia}] = -p;
+  }
+  return out;
+}
 }  // namespace
 
 // A persistent contact starts from last step's impulse: a resting sphere needs one check
@@ -99,20 +114,7 @@ TEST_CASE("sorting the bodies in space keeps states and warm start", "[scene][wa
   REQUIRE(settled == 5);
   REQUIRE(w.contacts().size() == 4);
 
-  // World impulse on the body of smaller id, per pair of ids (a wall: the wall's key).
-  const auto impulses = [&] {
-    std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> out;
-    for (std::size_t k = 0; k < w.contacts().size(); ++k) {
-      const auto& info = w.contact_infos()[k];
-      const vec3<double> p = world<fixed_order>::world_impulse(w.contacts()[k]);
-      const std::uint64_t ia = w.bodies().id[info.a];
-      const bool wall = (info.partner & world<fixed_order>::wall_bit) != 0;
-      const std::uint64_t ib = wall ? ~std::uint64_t(info.partner) : w.bodies().id[info.partner];
-      if (ia < ib) out[{ia, ib}] = p; else out[{ib, ia}] = -p;
-    }
-    return out;
-  };
-  const auto before = impulses();
+  const auto before = impulses_by_ids(w);
   for (const auto& [pair, p] : before) CHECK(p.norm() > 0);
   for (const auto& c : w.contacts()) CHECK(std::min(std::abs(c.impulse[1]), std::abs(c.impulse[2])) > 1e-3 * c.impulse[0]);
   std::map<std::uint64_t, vec3<double>> position;
@@ -130,7 +132,7 @@ TEST_CASE("sorting the bodies in space keeps states and warm start", "[scene][wa
   const auto& rep = w.step(dt);
   CHECK(rep.contacts == 4);
   CHECK(rep.solver.iterations == 1);
-  const auto after = impulses();
+  const auto after = impulses_by_ids(w);
   REQUIRE(after.size() == before.size());
   for (const auto& [pair, p] : before) CHECK((after.at(pair) - p).norm() < 1e-9 * p.norm());
 }
@@ -246,23 +248,6 @@ TEST_CASE("interpenetration is reported without a visiting solver too", "[scene]
   REQUIRE(rep.contacts == 5);
   check_interpenetration_report(w, dt);
 }
-
-namespace {
-// World impulse of every contact on the body of smaller id, keyed by the pair of ids (a wall:
-// the complement of its key), so that it survives renumbering.
-template <class W> std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> impulses_by_ids(const W& w) {
-  std::map<std::pair<std::uint64_t, std::uint64_t>, vec3<double>> out;
-  for (std::size_t k = 0; k < w.contacts().size(); ++k) {
-    const auto& info = w.contact_infos()[k];
-    const vec3<double> p = W::world_impulse(w.contacts()[k]);
-    const std::uint64_t ia = w.bodies().id[info.a];
-    const bool wall = (info.partner & W::wall_bit) != 0;
-    const std::uint64_t ib = wall ? ~std::uint64_t(info.partner) : w.bodies().id[info.partner];
-    if (ia < ib) out[{ia, ib}] = p; else out[{ib, ia}] = -p;
-  }
-  return out;
-}
-}  // namespace
 
 // Past `solvers::order::shuffle_tile` detected contacts the shuffle sorts them by body, and
 // the world lays the memory out in that order instead of the records' (one slot per detected
