@@ -68,8 +68,42 @@ TEST_CASE("uniform_grid candidates are a superset of the touching pairs", "[cont
       const cloud c = random_cloud(rng, 1500, extent, {-0.5 * extent, -0.5 * extent, -0.3 * extent}, 1e-4);
       CAPTURE(extent);
       const std::size_t touching = check_superset(grid, c, alert);
+      // 5 cells a side fit the dense box, 25 and 250 (1.6e4 and 1.6e7 cells) do not.
+      CHECK(grid.dense() == (extent == 0.004));
       if (extent == 0.004) CHECK(touching > 1000);  // the dense cloud really has contacts
     }
+  }
+}
+
+// Stored densely (a bounded bed), every cell has its own slot: the candidates are exactly the
+// pairs of bodies in the same or adjacent cells, no pair from a colliding far cell. A flat layer
+// and a thin column (the shapes of a deposit and of a jet in the tube), the box one cell thick
+// along the thin axes, so the neighbours outside it are skipped on every side.
+TEST_CASE("uniform_grid stored densely reports exactly the pairs of neighbour cells", "[contact][broad_phase]") {
+  split_mix64 rng(5);
+  contact::uniform_grid grid;
+  for (const vec3<double>& box : {vec3<double>{0.02, 0.02, 1e-3}, vec3<double>{8e-4, 8e-4, 0.3}}) {
+    const std::size_t n = 1200;
+    cloud c{std::vector<vec3<double>>(n), std::vector<double>(n)};
+    for (std::size_t i = 0; i < n; ++i) {
+      c.x[i] = vec3<double>{-0.3 + rng.uniform() * box.x(), 0.1 + rng.uniform() * box.y(), rng.uniform() * box.z()};
+      c.r[i] = 1e-4 * (1.0 + 3.0 * rng.uniform());
+    }
+    CAPTURE(box.transpose());
+    const std::size_t touching = check_superset(grid, c, 1e-5);
+    CHECK(touching > 100);
+    REQUIRE(grid.dense());
+    const double h = grid.cell_size();
+    const auto cell = [&](std::size_t i, int a) { return std::int64_t(std::floor(c.x[i][a] / h)); };
+    std::set<std::pair<std::uint32_t, std::uint32_t>> expected, reported;
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j) {
+        bool adjacent = true;
+        for (int a = 0; a < 3; ++a) adjacent = adjacent && std::abs(cell(i, a) - cell(j, a)) <= 1;
+        if (adjacent) expected.insert({i, j});
+      }
+    grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) { reported.insert({i, j}); });
+    CHECK(reported == expected);
   }
 }
 
