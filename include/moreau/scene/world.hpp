@@ -575,9 +575,16 @@ template <class Config> class world {
     for (std::uint32_t k = 0; k < previous_.size(); ++k) previous_sorted_[previous_start_[previous_[k].a + 1]++] = k;
   }
 
-  [[nodiscard]] const previous_contact* find_previous(std::uint32_t a, std::uint32_t partner) const noexcept {
+  // `rank`: the contact's place among body a's detected contacts of this step, when known. A body
+  // whose contacts persist lists them in the same order at both steps (the grid's query order),
+  // so that entry is tried first: on the bench_step layers it is the contact's own for all but a
+  // handful a step. Where it is not, the scan finds the same entry, so the result is the same.
+  [[nodiscard]] const previous_contact* find_previous(std::uint32_t a, std::uint32_t partner,
+                                                      std::uint32_t rank = 0) const noexcept {
     if (previous_by_body_) {
-      for (std::uint32_t k = previous_start_[a]; k < previous_start_[a + 1]; ++k)
+      const std::uint32_t begin = previous_start_[a], end = previous_start_[a + 1];
+      if (begin + rank < end && previous_[begin + rank].partner == partner) return &previous_[begin + rank];
+      for (std::uint32_t k = begin; k < end; ++k)
         if (previous_[k].partner == partner) return &previous_[k];
       return nullptr;
     }
@@ -640,10 +647,11 @@ template <class Config> class world {
     // prefetched two distances ahead (the entry, then the memory of its body, named in the entry).
     memory_slot_.clear();
     unused_slots_.clear();
-    std::span<const std::uint32_t> body_slot, order;
+    std::span<const std::uint32_t> body_slot, body_start, order;
     if constexpr (solver_type::order::is_shuffled)
       if (shuffle_contacts_.sorted_by_body()) {
         body_slot = shuffle_contacts_.body_slot();
+        body_start = shuffle_contacts_.body_start();
         order = shuffle_contacts_.order();
       }
     const std::size_t detected = detected_.size();
@@ -653,11 +661,16 @@ template <class Config> class world {
         prefetch_for_read(ahead);
         prefetch_for_read(reinterpret_cast<const char*>(ahead) + sizeof(detected_contact) - 1);
       }
-      if (previous_by_body_ && i + prefetch_ahead < detected) {
+      // The memory is prefetched at the entry find_previous tries first (see there): in a bed at
+      // rest that is the contact's own, so the scan that follows it rarely runs.
+      if (previous_by_body_ && i + prefetch_ahead < detected && !previous_.empty()) {
         const std::size_t j = order.empty() ? i + prefetch_ahead : order[i + prefetch_ahead];
-        const previous_contact* next = previous_.data() + previous_start_[detected_[j].a];
+        const std::uint32_t a_j = detected_[j].a;
+        const std::uint32_t rank_j = body_slot.empty() ? 0 : body_slot[i + prefetch_ahead] - body_start[a_j];
+        const previous_contact* next =
+            previous_.data() + std::min<std::size_t>(previous_start_[a_j] + rank_j, previous_.size() - 1);
         prefetch_for_read(next);
-        prefetch_for_read(next + 1);
+        prefetch_for_read(reinterpret_cast<const char*>(next) + sizeof(previous_contact) - 1);
       }
       const detected_contact& d = order.empty() ? detected_[i] : detected_[order[i]];
       const bool is_wall = (d.partner & wall_bit) != 0;
@@ -684,7 +697,8 @@ template <class Config> class world {
       const scalar w_n = c.inverse_mass_a + c.inverse_mass_b;
       c.inverse_w_n = scalar(1) / w_n;
       c.bias = scalar(bias);
-      const previous_contact* prev = find_previous(a, d.partner);
+      const std::uint32_t rank = body_slot.empty() ? 0 : body_slot[i] - body_start[a];
+      const previous_contact* prev = find_previous(a, d.partner, rank);
       if constexpr (record_type::has_tangent) {
         // Keep last step's tangent, re-orthogonalised to the new normal: the frame and
         // so the warm-start impulse stay continuous for a persistent contact.

@@ -333,11 +333,35 @@ TEST_CASE("the warm start laid out in body order finds every contact's impulse",
   REQUIRE(reclosed);
   CHECK(std::abs(*reclosed) < 1e-6 * *loaded);
 
-  // Removal: one body in seven, and its contacts with it.
+  // A new contact listed among a body's others: a sphere set on top of a body is a candidate of
+  // the cell above, which the grid visits before any neighbour in a later cell, and the floor
+  // comes after all pairs. Those contacts move one place down the body's list: the entry at
+  // their old place (tried first) is another contact's, and they must be found past it.
+  w.step(dt);
+  const auto before_top = impulses_by_ids(w);
+  // The body with the most loaded contacts listed under it (a chain at +x and the floor).
+  const auto loaded_under = [&](std::size_t body) {
+    int n = 0;
+    for (std::size_t k = 0; k < w.contacts().size(); ++k)
+      if (w.contact_infos()[k].a == body && w.contacts()[k].impulse.norm() > 1e-6 * chain_max) ++n;
+    return n;
+  };
+  std::size_t centre = 0;
+  for (std::size_t i = 1; i < w.body_count(); ++i)
+    if (loaded_under(i) > loaded_under(centre)) centre = i;
+  const int loaded_before = loaded_under(centre);
+  REQUIRE(loaded_before >= 2);
+  w.add_body({r}, {.position = w.bodies().position[centre] + vec3<double>{0, 0, 2 * r - overlap}, .material = m});
+  relaxed_step();
+  CHECK(check_kept(before_top, impulses_by_ids(w)) == int(before_top.size()));
+  CHECK(loaded_under(centre) == loaded_before);  // the new contact starts from zero
+
+  // Removal: one body in twenty, and its contacts with it (the 4 5xx detected contacts left
+  // still fill more than one shuffle tile, so the memory is laid out by body again after it).
   w.step(dt);
   const auto before_removal = impulses_by_ids(w);
-  const std::size_t removed = w.remove_bodies_if_not([](std::size_t slot) { return slot % 7 != 3; });
-  REQUIRE(removed == 229);
+  const std::size_t removed = w.remove_bodies_if_not([](std::size_t slot) { return slot % 20 != 3; });
+  REQUIRE(removed == 80);
   w.step(dt);  // from the memory in record order, then laid out by body again
   const auto after_removal = impulses_by_ids(w);
   relaxed_step();
