@@ -52,6 +52,9 @@ struct solve_totals {
   [[nodiscard]] double seconds() const {
     return t.detection_seconds + t.free_velocity_seconds + t.solve_seconds + t.update_seconds;
   }
+  [[nodiscard]] double ns_per_body_step(std::size_t bodies) const {
+    return seconds() * 1e9 / (double(t.steps) * double(bodies));
+  }
 };
 
 struct timed_bed {
@@ -112,13 +115,13 @@ void print(const timed_bed& b, bool one_sweep) {
   const solve_totals& s = b.solve[one_sweep ? 1 : 0];
   const double steps = double(s.t.steps);
   const double total = s.seconds();
-  const double body_steps = steps * double(w.body_count());
+  const double body_steps = steps * double(w.body_count());  // for the per-phase figures
   const auto [lo, hi] = std::minmax_element(s.round_ns.begin(), s.round_ns.end());
   std::printf("bed=%s bodies=%zu contacts=%zu solve=%s ns_per_body_step=%.0f detection_ns_per_body=%.0f "
               "detection_share=%.3f solve_share=%.3f sweeps_per_step=%.1f ns_per_body_sweep=%.1f steps=%.0f "
               "unconverged_settle_steps=%d round_min=%.0f round_max=%.0f",
               moreau::bench::bed_name(b.bed), w.body_count(), w.last_report().contacts,
-              one_sweep ? "one_sweep" : "to_tolerance", total * 1e9 / body_steps,
+              one_sweep ? "one_sweep" : "to_tolerance", s.ns_per_body_step(w.body_count()),
               s.t.detection_seconds * 1e9 / body_steps, s.t.detection_seconds / total, s.t.solve_seconds / total,
               double(s.t.iterations) / steps,
               (s.t.solve_seconds - s.t.check_seconds) * 1e9 / (double(s.t.iterations) * double(w.body_count())),
@@ -134,17 +137,15 @@ void print(const timed_bed& b, bool one_sweep) {
 void print_ratio(const timed_bed& small, const timed_bed& large, bool one_sweep) {
   const solve_totals& s = small.solve[one_sweep ? 1 : 0];
   const solve_totals& l = large.solve[one_sweep ? 1 : 0];
-  const auto per_body_step = [](const solve_totals& x, const world_type& w) {
-    return x.seconds() / (double(x.t.steps) * double(w.body_count()));
-  };
   double lo = 1e300, hi = 0;
   for (std::size_t k = 0; k < s.round_ns.size(); ++k) {
     lo = std::min(lo, l.round_ns[k] / s.round_ns[k]);
     hi = std::max(hi, l.round_ns[k] / s.round_ns[k]);
   }
+  const std::size_t n_small = small.w->body_count(), n_large = large.w->body_count();
   std::printf("bed=%s solve=%s ratio_bodies=%zu/%zu ratio=%.3f ratio_round_min=%.3f ratio_round_max=%.3f\n",
-              moreau::bench::bed_name(small.bed), one_sweep ? "one_sweep" : "to_tolerance", large.w->body_count(),
-              small.w->body_count(), per_body_step(l, *large.w) / per_body_step(s, *small.w), lo, hi);
+              moreau::bench::bed_name(small.bed), one_sweep ? "one_sweep" : "to_tolerance", n_large, n_small,
+              l.ns_per_body_step(n_large) / s.ns_per_body_step(n_small), lo, hi);
 }
 
 }  // namespace
