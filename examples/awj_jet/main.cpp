@@ -17,6 +17,7 @@
 #include <functional>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -94,12 +95,15 @@ void print_help() {
     std::printf("  %-18s %-6s %s (default %g)\n", o.flag, o.unit, o.help, o.field(d) / o.scale);
   }
   std::printf("  %-18s %-6s %s\n", "--seed", "-", "seed of every random choice (default 1)");
+  std::printf("  %-18s %-6s %s\n", "--mu-target", "-", "friction bead-target (default: the pair rule, --mu-water for water beads)");
+  std::printf("  %-18s %-6s %s (default %d)\n", "--canon-in-flight", "0/1", "the canon stays a wall during the flight (0: withdrawn at launch)", int(defaults.canon_in_flight));
   std::printf("  %-18s %-6s %s\n", "--seeds", "-", "samples per point: an ensemble, mean and spread (default 1)");
   std::printf("  %-18s %-6s %s\n", "--study", "paper", "the paper's parameter study: Cv = 0 at h = 0, 3 .. 10 mm; h = 10 mm at Cv = 1 .. 5 %");
   std::printf("  %-18s %-6s %s\n", "--jobs", "-", "study points run in parallel (default: the core count)");
   std::printf("  %-18s %-6s %s\n", "--out", "dir", "folder of every file written (default .)");
   std::printf("  %-18s %-6s %s\n", "--csv", "file", "write F(t) of a single run as t_s,F_N");
   std::printf("  %-18s %-6s %s\n", "--plots", "", "single run: rings.csv, force.csv and, with gnuplot, rings.png, force.png (a study always plots)");
+  std::printf("  %-18s %-6s %s\n", "--diagnostics", "", "sample the impact: stagnant zone, axial speed on the axis, outflow, jet radius in flight (impact_*.csv; rings_t.csv: ring pressures against t)");
   std::printf("  %-18s %-6s %s\n", "--vtk", "prefix", "write the particles (<prefix>_NNNNNN.vtk) and the target pressure field (<prefix>_target_*.vtk) for ParaView");
   std::printf("  %-18s %-6s %s\n", "--vtk-every", "-", "steps between two VTK files (default 500)");
   std::printf("  %-18s %-6s %s\n", "--help", "", "this list");
@@ -111,82 +115,173 @@ struct point_result {
   double h_mm = 0, cv_percent = 0;
   moreau::jet::ensemble_result ensemble;
   std::vector<moreau::jet::jet_run> runs;  // sensor data kept for the ring profiles
+  std::vector<moreau::jet::impact_summary> impact;  // per seed, with --diagnostics
+  std::vector<moreau::jet::impact_diagnostics> diagnostics;
   double wall_s = 0;
 };
 
+moreau::jet::impact_diagnostics_parameters diagnostics_parameters(const jet_parameters& p) {
+  return {.standoff = p.standoff, .canon_radius = p.canon_diameter / 2, .exit_velocity = p.launch_velocity(),
+          .mean_diameter = 0.5 * (p.bead_diameter_min + p.bead_diameter_max)};
+}
+
+// Observer of one flight: the user's and, with diagnostics, the impact sampler.
+template <class Observer> struct flight_observer {
+  Observer& user;
+  moreau::jet::impact_diagnostics* impact;
+  template <class World> void operator()(const World& w, const moreau::step_report& r) {
+    user(w, r);
+    if (impact) (*impact)(w, r);
+  }
+};
+
 template <class Progress, class Observer = moreau::null_observer>
-point_result run_point(jet_parameters p, int seeds, Progress&& progress, Observer&& observer = {}) {
+point_result run_point(jet_parameters p, int seeds, bool diagnostics, Progress&& progress, Observer&& observer = {}) {
   point_result out;
   out.h_mm = p.standoff * 1e3;
   out.cv_percent = p.abrasive_volume_ratio * 100;
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t first_seed = p.seed;
+  std::vector<moreau::jet::jet_result> results;
   for (int k = 0; k < seeds; ++k) {
     p.seed = first_seed + std::uint64_t(k);
-    out.runs.push_back(moreau::jet::run_jet(p, [&](double f) { progress((k + f) / seeds); }, observer));
-    out.ensemble.runs.push_back(moreau::jet::analyze(out.runs.back()));
-  }
-  const auto stats = [&](auto field) {
-    moreau::jet::spread s;
-    const auto& runs = out.ensemble.runs;
-    for (const auto& r : runs) s.mean += field(r) / double(runs.size());
-    if (runs.size() > 1) {
-      double ss = 0;
-      for (const auto& r : runs) ss += (field(r) - s.mean) * (field(r) - s.mean);
-      s.standard_deviation = std::sqrt(ss / double(runs.size() - 1));
+    std::optional<moreau::jet::impact_diagnostics> impact;
+    if (diagnostics) impact.emplace(diagnostics_parameters(p));
+    flight_observer<std::remove_reference_t<Observer>> both{observer, impact ? &*impact : nullptr};
+    out.runs.push_back(moreau::jet::run_jet(p, [&](double f) { progress((k + f) / seeds); }, both));
+    results.push_back(moreau::jet::analyze(out.runs.back()));
+    if (impact) {
+      out.impact.push_back(impact->summarize(results.back().profile.window_begin, results.back().profile.window_end));
+      out.diagnostics.push_back(std::move(*impact));
     }
-    return s;
-  };
-  out.ensemble.force = stats([](const auto& r) { return r.profile.mean_force; });
-  out.ensemble.gaussian_radius = stats([](const auto& r) { return r.fit.gaussian_radius; });
-  out.ensemble.peak_pressure = stats([](const auto& r) { return r.fit.peak_pressure; });
-  out.ensemble.correlation_percent = stats([](const auto& r) { return r.fit.correlation_percent; });
+  }
+  out.ensemble = moreau::jet::summarize_ensemble(std::move(results));
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 
+// The point's footprint beside the perfect-fluid limit (MODEL.md §8.3), at the speed mass
+// conservation gives at the target, v0 exp(−h/λ̄).
+moreau::jet::fluid_limit_ratios fluid_ratios(const point_result& r) {
+  const auto& run = r.runs.front();
+  const auto& f = r.ensemble.pooled.fit;
+  const double v = run.exit_velocity * std::exp(-run.parameters.standoff / run.sample.mean_drag_length);
+  return moreau::jet::fluid_limit(f.gaussian_radius, f.peak_pressure, run.parameters.canon_diameter / 2,
+                                  r.ensemble.runs.front().mixture_density, v);
+}
+
+// Mean over the seeds of one impact figure.
+template <class Field> double impact_mean(const point_result& r, Field field) {
+  double sum = 0;
+  for (const auto& s : r.impact) sum += field(s);
+  return r.impact.empty() ? std::nan("") : sum / double(r.impact.size());
+}
+
+double force_share_outside(const point_result& r) {
+  double sum = 0;
+  for (std::size_t k = 0; k < r.runs.size(); ++k) {
+    const auto& w = r.ensemble.runs[k].profile;
+    sum += r.runs[k].sensor->force_share_outside(w.window_begin, w.window_end);
+  }
+  return sum / double(r.runs.size());
+}
+
+// One line of figures of a point: the pooled footprint of its seeds (fit of the seed-averaged
+// ring profile), standard errors, and the fluid-limit ratios.
 void print_result_line(const point_result& r) {
   const auto& e = r.ensemble;
+  const auto& pooled = e.pooled;
   const auto& first = e.runs.front();
-  std::printf("h_mm=%.2f cv_percent=%.2f force_n=%.3f rg_mm=%.4f pmax_mpa=%.2f correlation_percent=%.2f "
-              "force_eq5_n=%.3f force_mass_conservation_n=%.3f momentum_balance=%.3f seeds=%zu wall_s=%.1f\n",
-              r.h_mm, r.cv_percent, e.force.mean, e.gaussian_radius.mean * 1e3, e.peak_pressure.mean * 1e-6,
-              e.correlation_percent.mean, first.force_eq5, first.force_mass_conservation, first.momentum_balance,
-              e.runs.size(), r.wall_s);
+  const auto fluid = fluid_ratios(r);
+  std::printf("h_mm=%.2f cv_percent=%.2f force_n=%.3f force_se_n=%.3f rg_mm=%.4f rg_se_mm=%.4f pmax_mpa=%.2f "
+              "pmax_se_mpa=%.2f correlation_percent=%.2f rg_fluid_ratio=%.3f pmax_fluid_ratio=%.3f "
+              "force_outside_2R=%.3f force_eq5_n=%.3f force_mass_conservation_n=%.3f momentum_balance=%.3f "
+              "seeds=%zu wall_s=%.1f\n",
+              r.h_mm, r.cv_percent, pooled.profile.mean_force, pooled.force_standard_error,
+              pooled.fit.gaussian_radius * 1e3, pooled.gaussian_radius_standard_error * 1e3,
+              pooled.fit.peak_pressure * 1e-6, pooled.peak_pressure_standard_error * 1e-6,
+              pooled.fit.correlation_percent, fluid.gaussian_radius_ratio, fluid.peak_pressure_ratio,
+              force_share_outside(r), first.force_eq5, first.force_mass_conservation,
+              pooled.profile.mean_force / first.force_mass_conservation, e.runs.size(), r.wall_s);
+  if (!r.impact.empty())
+    std::printf("impact: stagnant zone %.1f beads, height %.3f mm, width %.3f mm; deceleration length on the axis "
+                "%.3f mm; jet radius in flight %.3f mm (first bin) -> %.3f mm (last bin)\n",
+                impact_mean(r, [](const auto& s) { return s.stagnant_count; }),
+                1e3 * impact_mean(r, [](const auto& s) { return s.stagnant_height; }),
+                1e3 * impact_mean(r, [](const auto& s) { return s.stagnant_width; }),
+                1e3 * impact_mean(r, [](const auto& s) { return s.deceleration_length; }),
+                1e3 * impact_mean(r, [](const auto& s) { return s.flight_radius.front(); }),
+                1e3 * impact_mean(r, [](const auto& s) {
+                  double last = std::nan("");
+                  for (const double x : s.flight_radius)
+                    if (!std::isnan(x)) last = x;
+                  return last;
+                }));
   std::fflush(stdout);
 }
 
 void write_study_row(std::ostream& os, const point_result& r) {
   const auto& e = r.ensemble;
+  const auto& pooled = e.pooled;
   double window_start = 0, window_end = 0;
   for (const auto& run : e.runs) {
     window_start += run.profile.window_begin / double(e.runs.size());
     window_end += run.profile.window_end / double(e.runs.size());
   }
-  char line[512];
-  std::snprintf(line, sizeof line, "%.3f,%.3f,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.4f,%.6g,%.6g,%zu,%.2f\n",
-                r.h_mm, r.cv_percent, e.runs.size(), e.force.mean, e.force.standard_deviation,
-                e.gaussian_radius.mean * 1e3, e.gaussian_radius.standard_deviation * 1e3, e.peak_pressure.mean * 1e-6,
-                e.peak_pressure.standard_deviation * 1e-6, e.correlation_percent.mean, window_start * 1e6,
-                window_end * 1e6, e.runs.front().force_eq5, e.runs.front().force_mass_conservation,
-                r.runs.front().sample.beads, r.wall_s);
+  const auto fluid = fluid_ratios(r);
+  char line[768];
+  std::snprintf(line, sizeof line,
+                "%.3f,%.3f,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.6g,"
+                "%.6g,%zu,%.2f\n",
+                r.h_mm, r.cv_percent, e.runs.size(), pooled.profile.mean_force, pooled.force_standard_error,
+                pooled.fit.gaussian_radius * 1e3, pooled.gaussian_radius_standard_error * 1e3,
+                pooled.fit.peak_pressure * 1e-6, pooled.peak_pressure_standard_error * 1e-6,
+                pooled.fit.correlation_percent, pooled.correlation_standard_error, e.force.standard_deviation,
+                e.gaussian_radius.standard_deviation * 1e3, e.peak_pressure.standard_deviation * 1e-6,
+                fluid.gaussian_radius_ratio, fluid.peak_pressure_ratio, force_share_outside(r),
+                pooled.profile.mean_pressure.front() * 1e-6, window_start * 1e6, window_end * 1e6,
+                e.runs.front().force_eq5, e.runs.front().force_mass_conservation, r.runs.front().sample.beads,
+                r.wall_s);
   os << line;
 }
+constexpr const char* study_header =
+    "h_mm,cv_percent,seeds,force_n,force_se_n,rg_mm,rg_se_mm,pmax_mpa,pmax_se_mpa,correlation_percent,"
+    "correlation_se_percent,force_seed_sd_n,rg_seed_sd_mm,pmax_seed_sd_mpa,rg_fluid_ratio,pmax_fluid_ratio,"
+    "force_outside_2R,ring0_mpa,window_start_us,window_end_us,force_eq5_n,force_mass_conservation_n,beads,wall_s\n";
 
 // Ring profile of a point: P̄_i averaged over its seeds, with the fit of that mean profile.
 void write_rings(const std::filesystem::path& file, const point_result& r) {
-  auto profile = r.ensemble.runs.front().profile;
-  for (std::size_t k = 1; k < r.ensemble.runs.size(); ++k)
-    for (std::size_t i = 0; i < profile.mean_pressure.size(); ++i)
-      profile.mean_pressure[i] += r.ensemble.runs[k].profile.mean_pressure[i];
-  for (double& p : profile.mean_pressure) p /= double(r.ensemble.runs.size());
-  profile.mean_force = r.ensemble.force.mean;
-  const auto fit = moreau::post::fit_gaussian(profile);
+  const auto& pooled = r.ensemble.pooled;
   std::ofstream out(file);
   out << "r_mid_mm,pressure_mpa,fit_mpa,used\n";
-  for (std::size_t i = 0; i < profile.mean_pressure.size(); ++i)
-    out << 0.5e3 * (profile.inner_radius[i] + profile.outer_radius[i]) << ',' << profile.mean_pressure[i] * 1e-6 << ','
-        << fit.model_pressure[i] * 1e-6 << ',' << (i >= 1 ? 1 : 0) << '\n';
+  for (std::size_t i = 0; i < pooled.profile.mean_pressure.size(); ++i)
+    out << 0.5e3 * (pooled.profile.inner_radius[i] + pooled.profile.outer_radius[i]) << ','
+        << pooled.profile.mean_pressure[i] * 1e-6 << ',' << pooled.fit.model_pressure[i] * 1e-6 << ','
+        << (i >= 1 ? 1 : 0) << '\n';
+}
+
+// Ring pressures of one run against time, in bins of `bin` seconds: the paper's Fig. 5 per ring.
+void write_ring_history(const std::filesystem::path& file, const moreau::jet::jet_run& run, double bin) {
+  const auto& sensor = *run.sensor;
+  const auto& rings = sensor.rings();
+  std::ofstream out(file);
+  out << "t_us";
+  for (std::size_t i = 0; i < rings.ring_count(); ++i) out << ",ring" << i << "_mpa";
+  out << '\n';
+  std::vector<double> sum(rings.ring_count(), 0.0);
+  double start = sensor.times().front() - run.time_step;
+  for (std::size_t s = 0; s <= sensor.step_count(); ++s) {
+    if (s == sensor.step_count() || sensor.times()[s] - start > bin) {
+      const double duration = (s == 0 ? run.time_step : sensor.times()[s - 1] - start);
+      out << 1e6 * (start + 0.5 * duration);
+      for (std::size_t i = 0; i < sum.size(); ++i) out << ',' << sum[i] / (duration * rings.area(i)) * 1e-6;
+      out << '\n';
+      if (s == sensor.step_count()) break;
+      std::fill(sum.begin(), sum.end(), 0.0);
+      start = sensor.times()[s - 1];
+    }
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += sensor.ring_impulse(s, i);
+  }
 }
 
 void print_details(const moreau::jet::jet_run& run, const moreau::jet::jet_result& r) {
@@ -232,7 +327,7 @@ int main(int argc, char** argv) {
   std::filesystem::path out_dir = ".";
   std::string csv, vtk_prefix;
   double vtk_every = 500;
-  bool plots = false;
+  bool plots = false, diagnostics = false;
   const auto options = numeric_options();
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -252,11 +347,14 @@ int main(int argc, char** argv) {
       }
     if (known) continue;
     if (flag == "--seed") p.seed = static_cast<std::uint64_t>(parse_number(flag, value(), 0, 1e15));
+    else if (flag == "--mu-target") p.target_friction = parse_number(flag, value(), 0, 10);
+    else if (flag == "--canon-in-flight") p.canon_in_flight = parse_number(flag, value(), 0, 1) != 0;
     else if (flag == "--seeds") seeds = static_cast<int>(parse_number(flag, value(), 1, 1000));
     else if (flag == "--jobs") jobs = static_cast<unsigned>(parse_number(flag, value(), 1, 256));
     else if (flag == "--out") out_dir = value();
     else if (flag == "--csv") csv = value();
     else if (flag == "--plots") plots = true;
+    else if (flag == "--diagnostics") diagnostics = true;
     else if (flag == "--vtk") vtk_prefix = value();
     else if (flag == "--vtk-every") vtk_every = parse_number(flag, value(), 1, 1e9);
     else if (flag == "--study") {
@@ -296,7 +394,7 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto worker = [&] {
         for (std::size_t k = next++; k < points.size(); k = next++) {
-          results[k] = run_point(points[k], seeds, [](double) {});
+          results[k] = run_point(points[k], seeds, diagnostics, [](double) {});
           const std::lock_guard lock(print);
           print_result_line(results[k]);
           if (terminal) std::fprintf(stderr, "[study %zu/%zu]\n", ++done, points.size());
@@ -306,8 +404,7 @@ int main(int argc, char** argv) {
       for (unsigned j = 0; j < std::min<std::size_t>(jobs, points.size()); ++j) pool.emplace_back(worker);
       for (auto& t : pool) t.join();
       std::ofstream out(out_dir / "study.csv");
-      out << "h_mm,cv_percent,seeds,force_n,force_std_n,rg_mm,rg_std_mm,pmax_mpa,pmax_std_mpa,correlation_percent,"
-             "window_start_us,window_end_us,force_eq5_n,force_mass_conservation_n,beads,wall_s\n";
+      out << study_header;
       for (const auto& r : results) {
         write_study_row(out, r);
         char name[64], title[96];
@@ -330,8 +427,8 @@ int main(int argc, char** argv) {
     };
     const point_result r =
         vtk_prefix.empty()
-            ? run_point(p, seeds, progress)
-            : run_point(p, seeds, progress,
+            ? run_point(p, seeds, diagnostics, progress)
+            : run_point(p, seeds, diagnostics, progress,
                         moreau::io::vtk_writer({.prefix = (out_dir / vtk_prefix).string(),
                                                 .every_n_steps = static_cast<std::uint64_t>(vtk_every)}));
     if (seeds == 1) {
@@ -342,12 +439,28 @@ int main(int argc, char** argv) {
                     static_cast<unsigned long long>(p.seed + k), r.ensemble.runs[k].profile.mean_force,
                     r.ensemble.runs[k].fit.gaussian_radius * 1e3, r.ensemble.runs[k].fit.peak_pressure * 1e-6,
                     r.ensemble.runs[k].fit.correlation_percent);
-      std::printf("ensemble of %d: F = %.3f +- %.3f N, rG = %.4f +- %.4f mm, Pmax = %.2f +- %.2f MPa\n", seeds,
-                  r.ensemble.force.mean, r.ensemble.force.standard_deviation, r.ensemble.gaussian_radius.mean * 1e3,
-                  r.ensemble.gaussian_radius.standard_deviation * 1e3, r.ensemble.peak_pressure.mean * 1e-6,
-                  r.ensemble.peak_pressure.standard_deviation * 1e-6);
+      const auto& e = r.ensemble;
+      std::printf("per seed (mean, sd): F = %.3f, %.3f N; rG = %.4f, %.4f mm; Pmax = %.2f, %.2f MPa\n",
+                  e.force.mean, e.force.standard_deviation, e.gaussian_radius.mean * 1e3,
+                  e.gaussian_radius.standard_deviation * 1e3, e.peak_pressure.mean * 1e-6,
+                  e.peak_pressure.standard_deviation * 1e-6);
+      std::printf("ensemble of %d, seed-averaged rings fitted: F = %.3f +- %.3f N, rG = %.4f +- %.4f mm, Pmax = %.2f "
+                  "+- %.2f MPa, correlation %.2f %% (+- standard errors)\n",
+                  seeds, e.pooled.profile.mean_force, e.pooled.force_standard_error, e.pooled.fit.gaussian_radius * 1e3,
+                  e.pooled.gaussian_radius_standard_error * 1e3, e.pooled.fit.peak_pressure * 1e-6,
+                  e.pooled.peak_pressure_standard_error * 1e-6, e.pooled.fit.correlation_percent);
     }
     print_result_line(r);
+    if (diagnostics) {
+      std::ofstream history(out_dir / "impact_history.csv"), profiles(out_dir / "impact_profiles.csv");
+      r.diagnostics.front().write_history_csv(history);
+      moreau::jet::impact_diagnostics::write_profiles_csv(profiles, r.impact.front());
+      write_ring_history(out_dir / "rings_t.csv", r.runs.front(), 0.5e-6);
+      for (std::size_t k = 1; k < r.runs.size(); ++k)
+        write_ring_history(out_dir / ("rings_t_seed" + std::to_string(p.seed + k) + ".csv"), r.runs[k], 0.5e-6);
+      std::printf("diagnostics: wrote impact_history.csv, impact_profiles.csv, rings_t.csv (first seed)%s\n",
+                  r.runs.size() > 1 ? " and rings_t_seed<N>.csv (the others)" : "");
+    }
     if (plots && csv.empty()) csv = "force.csv";
     if (!csv.empty()) {
       std::ofstream out(out_dir / csv);

@@ -6,6 +6,7 @@
 #include <moreau/jet/abrasive_jet.hpp>
 #include <moreau/jet/deposit.hpp>
 #include <moreau/jet/granulometry.hpp>
+#include <moreau/jet/impact_diagnostics.hpp>
 #include <moreau/jet/phases.hpp>
 #include <moreau/jet/polyhedral_jet.hpp>
 #include <moreau/jet/target_field_vtk.hpp>

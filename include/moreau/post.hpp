@@ -3,4 +3,5 @@
 #pragma once
 
 #include <moreau/post/gaussian_fit.hpp>
+#include <moreau/post/pooled_fit.hpp>
 #include <moreau/post/ring_pressure.hpp>

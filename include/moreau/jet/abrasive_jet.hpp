@@ -32,6 +32,7 @@
 #include <moreau/jet/phases.hpp>
 #include <moreau/jet/target_sensor.hpp>
 #include <moreau/post/gaussian_fit.hpp>
+#include <moreau/post/pooled_fit.hpp>
 #include <moreau/post/ring_pressure.hpp>
 #include <moreau/report/run_report.hpp>
 #include <moreau/scene/defaults.hpp>
@@ -70,6 +71,8 @@ struct jet_parameters {
   double standoff = 10e-3;               ///< h, exit plane to target [m]
   double abrasive_friction = 0.4;        ///< μ abrasive–abrasive and abrasive–wall [-]
   double water_friction = 0.05;          ///< μ of any pair with a water bead ("equivalent fluid") [-]
+  std::optional<double> target_friction;  ///< μ bead–target; unset: the pair rule above (μ_w for water beads, μ for abrasive) [-]
+  bool canon_in_flight = true;           ///< the canon stays as a wall during the flight (false: withdrawn at launch) [-]
   // Numerics
   double theta = 0.5;                    ///< Moreau–Jean θ [-]
   double time_step = 0.0;                ///< Δt [s]; 0 = v0 Δt = displacement_fraction · r_min
@@ -118,6 +121,9 @@ struct jet_parameters {
     require_positive(displacement_fraction, where, "displacement_fraction");
     require_positive(settle_time_step, where, "settle_time_step");
     require(settle_max_steps > 0, where, "settle_max_steps must be > 0", settle_max_steps);
+    if (target_friction)
+      require(std::isfinite(*target_friction) && *target_friction >= 0, where, "target_friction must be finite and >= 0",
+              *target_friction);
     require(sink_radius > canon_diameter / 2, where, "sink_radius must exceed the canon radius", sink_radius);
     require(std::isfinite(end_time) && end_time >= 0, where, "end_time must be finite and >= 0", end_time);
     rings.validate();
@@ -196,7 +202,7 @@ struct jet_walls {
 
 /// The materials of a jet world before the phases: beads settle at the water density.
 struct jet_materials {
-  std::uint32_t settling, abrasive, steel;
+  std::uint32_t settling, abrasive, steel, target;
 };
 
 // A run with validated parameters, its canon section S = π R_c² and its exit velocity v0.
@@ -243,12 +249,14 @@ template <class World> jet_materials add_jet_materials(World& w, const jet_param
   m.settling = w.add_material({.density = p.water_density});
   m.abrasive = w.add_material({.density = p.abrasive_density});
   m.steel = w.add_material({.density = 7800});
+  m.target = w.add_material({.density = 7800});
   return m;
 }
 
 // The canon (a settling and a flight part), the temporary floor and the target.
 template <class World>
-jet_walls add_jet_walls(World& w, const jet_parameters& p, double deposit_height, std::uint32_t steel) {
+jet_walls add_jet_walls(World& w, const jet_parameters& p, double deposit_height, const jet_materials& m) {
+  const std::uint32_t steel = m.steel;
   const double R = p.canon_diameter / 2;
   const double canon_length = std::max(5e-3, 1.5 * deposit_height);
   jet_walls walls;
@@ -271,7 +279,7 @@ jet_walls add_jet_walls(World& w, const jet_parameters& p, double deposit_height
                              steel);
   w.set_wall_enabled(walls.canon_flight, false);
   walls.floor = w.add(boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, steel);
-  walls.target = w.add(boundaries::plane<double>{.point = {0, 0, -p.standoff}, .normal = {0, 0, 1}}, steel);
+  walls.target = w.add(boundaries::plane<double>{.point = {0, 0, -p.standoff}, .normal = {0, 0, 1}}, m.target);
   w.set_wall_enabled(walls.target, false);
   return walls;
 }
@@ -304,8 +312,11 @@ template <class World>
 void apply_phases(World& w, jet_run& run, const jet_materials& m, std::span<const double> radii) {
   const jet_parameters& p = run.parameters;
   const auto water = w.add_material({.density = run.sample.phases.water_bead_density});
-  for (const auto other : {m.settling, m.abrasive, m.steel, water})
+  for (const auto other : {m.settling, m.abrasive, m.steel, m.target, water})
     w.set_interaction(water, other, {.friction = p.water_friction, .restitution = 0.0});
+  if (p.target_friction)
+    for (const auto bead : {water, m.abrasive})
+      w.set_interaction(bead, m.target, {.friction = *p.target_friction, .restitution = 0.0});
   for (std::size_t i = 0; i < w.body_count(); ++i)
     w.set_body_material(i, run.sample.phases.is_abrasive[i] ? m.abrasive : water);
   double lambda_sum = 0;
@@ -326,7 +337,7 @@ void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_
   const double v0 = run.exit_velocity;
   w.set_wall_enabled(walls.floor, false);
   w.set_wall_enabled(walls.canon_settling, false);
-  w.set_wall_enabled(walls.canon_flight, true);
+  w.set_wall_enabled(walls.canon_flight, p.canon_in_flight);
   w.set_wall_enabled(walls.target, true);
   for (std::size_t i = 0; i < w.body_count(); ++i) {
     w.bodies().velocity[i] = {0, 0, -v0};
@@ -339,7 +350,7 @@ void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_
   const double end_time = p.end_time > 0 ? p.end_time : (p.standoff + 2.5 * run.sample.height) / v0;
 
   const auto t_flight = std::chrono::steady_clock::now();
-  run.sensor.emplace(walls.target, vec3<double>{0, 0, -p.standoff}, p.rings);
+  run.sensor.emplace(walls.target, vec3<double>{0, 0, -p.standoff}, p.rings, p.canon_diameter);
   jet_sinks sinks(p, v0, r_max);
   run.flight.energy_start = w.kinetic_energy() + w.potential_energy();
   const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
@@ -389,7 +400,7 @@ template <class Progress = no_progress, class Observer = null_observer>
   // 3. World, walls and gravity settling with NSCD (drag acts past the exit plane only).
   world<jet_config> w{detail::jet_world_definition<world<jet_config>>(p, seed_solver)};
   const detail::jet_materials materials = detail::add_jet_materials(w, p);
-  const detail::jet_walls walls = detail::add_jet_walls(w, p, deposit.bed_height, materials.steel);
+  const detail::jet_walls walls = detail::add_jet_walls(w, p, deposit.bed_height, materials);
   double r_min = std::numeric_limits<double>::infinity(), r_max = 0;
   for (std::size_t i = 0; i < radii.size(); ++i) {
     if (std::isnan(deposit.centres[i].x())) continue;
@@ -446,13 +457,17 @@ struct jet_result {
 /// `active_fraction` of its maximum is eligible: otherwise the long tail of a few beads resting
 /// on the target would be the "longest flat run". The profile is then averaged over the raw
 /// impulses of the window; window_sensitivity reports how much rG and Pmax move with it.
-/// The search starts `front_transits` bead transits after the first contact with the target:
-/// the first step stops at once the whole column of beads in contact behind the front (rigid
-/// contacts carry the impulse through it in one step: 15 % of the momentum at h = 0), and the
-/// moving average would spread that one spike into a flat, high first microsecond.
+/// The search starts once the footprint has formed, `formation_jet_radii` canon radii of jet
+/// travel (R/v0 each) after the first contact with the target. Before, the impact is a
+/// transient: the first step stops at once the whole column of beads in contact behind the
+/// front (rigid contacts carry the impulse through it in one step), and the footprint then
+/// widens from the ballistic disc to its steady width. Measured on ten seeds of an 8 mm plug at
+/// h = 0 (docs/model.md): the seed-averaged footprint has rG = 0.31 mm over the first µs,
+/// 0.39–0.42 mm over the next three, and 0.46 ± 0.03 mm from 4 µs (3.4 R/v0) on to the tail;
+/// the paper's own window at h = 0 starts at 4 µs as well.
 struct window_rule {
-  double transit_times = 6.0;      ///< moving average length in bead transits d̄/v0 (≈ 3.4 µs by default) [-]
-  double front_transits = 1.0;     ///< the front: steps this many transits after the first impact are left out [-]
+  double transit_times = 6.0;         ///< moving average length in bead transits d̄/v0 (≈ 3.4 µs by default) [-]
+  double formation_jet_radii = 3.5;   ///< steps before first impact + this × R/v0 are left out [-]
   double relative_band = 0.15;     ///< the smoothed F stays within ±15 % of one level [-]
   double active_fraction = 0.25;   ///< F_smoothed must exceed this × its maximum [-]
 };
@@ -468,8 +483,8 @@ struct window_rule {
   // Mask the front and the inactive part: find_plateau breaks runs at non-positive samples.
   std::vector<double> masked = sensor.forces();
   {
-    const auto front = static_cast<std::size_t>(
-        std::round(rule.front_transits * mean_diameter / (run.exit_velocity * run.time_step)));
+    const auto front = static_cast<std::size_t>(std::round(
+        rule.formation_jet_radii * 0.5 * run.parameters.canon_diameter / (run.exit_velocity * run.time_step)));
     std::size_t first_impact = 0;
     while (first_impact < masked.size() && !(masked[first_impact] > 0)) ++first_impact;
     const std::size_t front_end = std::min(masked.size(), first_impact + front);
@@ -483,7 +498,7 @@ struct window_rule {
       peak = std::max(peak, smooth[i]);
     }
     require(peak > 0, "moreau::jet::analyze",
-            "no force reached the target after the front (window_rule::front_transits); peak force", peak);
+            "no force reached the target once the footprint had formed (window_rule::formation_jet_radii); peak force", peak);
     for (std::size_t i = 0; i < masked.size(); ++i)
       if (smooth[i] < rule.active_fraction * peak) masked[i] = 0.0;
   }
@@ -515,18 +530,24 @@ struct spread {
 };
 
 /// The same point run with several seeds (MODEL.md §7: "ensembles of independent samples").
+/// `pooled` is the footprint of the ensemble: the fit of the seed-averaged ring profile, with
+/// jackknife standard errors; the spreads are those of the per-seed values, for the noise of
+/// one run.
 struct ensemble_result {
   std::vector<jet_result> runs;
+  post::pooled_footprint pooled{};
   spread force, gaussian_radius, peak_pressure, correlation_percent;
 };
 
-[[nodiscard]] inline ensemble_result run_ensemble(jet_parameters p, std::span<const std::uint64_t> seeds) {
-  require(!seeds.empty(), "moreau::jet::run_ensemble", "needs at least one seed; count", seeds.size());
+/// Pooled footprint and per-seed spreads of analysed runs of one point.
+[[nodiscard]] inline ensemble_result summarize_ensemble(std::vector<jet_result> runs,
+                                                        const post::gaussian_fit_parameters& fit = {}) {
+  require(!runs.empty(), "moreau::jet::summarize_ensemble", "needs at least one run; count", runs.size());
   ensemble_result e;
-  for (const std::uint64_t seed : seeds) {
-    p.seed = seed;
-    e.runs.push_back(analyze(run_jet(p)));
-  }
+  e.runs = std::move(runs);
+  std::vector<post::ring_pressure_profile> profiles;
+  for (const auto& r : e.runs) profiles.push_back(r.profile);
+  e.pooled = post::pool_profiles(profiles, fit);
   const auto stats = [&](auto field) {
     spread s;
     for (const auto& r : e.runs) s.mean += field(r) / double(e.runs.size());
@@ -542,6 +563,16 @@ struct ensemble_result {
   e.peak_pressure = stats([](const jet_result& r) { return r.fit.peak_pressure; });
   e.correlation_percent = stats([](const jet_result& r) { return r.fit.correlation_percent; });
   return e;
+}
+
+[[nodiscard]] inline ensemble_result run_ensemble(jet_parameters p, std::span<const std::uint64_t> seeds) {
+  require(!seeds.empty(), "moreau::jet::run_ensemble", "needs at least one seed; count", seeds.size());
+  std::vector<jet_result> runs;
+  for (const std::uint64_t seed : seeds) {
+    p.seed = seed;
+    runs.push_back(analyze(run_jet(p)));
+  }
+  return summarize_ensemble(std::move(runs));
 }
 
 }  // namespace moreau::jet

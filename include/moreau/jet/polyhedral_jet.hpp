@@ -113,7 +113,7 @@ template <class Progress = no_progress, class Observer = null_observer>
   using world_type = world<polyhedral_jet_config>;
   world_type w{detail::jet_world_definition<world_type>(p, seed_solver)};
   const detail::jet_materials materials = detail::add_jet_materials(w, p);
-  const detail::jet_walls walls = detail::add_jet_walls(w, p, deposit.bed_height, materials.steel);
+  const detail::jet_walls walls = detail::add_jet_walls(w, p, deposit.bed_height, materials);
   double r_min = std::numeric_limits<double>::infinity(), r_max = 0;
   std::vector<double> kept_radii;
   std::vector<bool> kept_abrasive;

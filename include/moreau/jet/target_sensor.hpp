@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <vector>
 
+#include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
 #include <moreau/post/ring_pressure.hpp>
 #include <moreau/report/step_report.hpp>
@@ -19,16 +20,20 @@ namespace moreau::jet {
 
 class target_sensor {
  public:
-  target_sensor(wall_handle target, vec3<double> axis_point, post::ring_grid rings)
-      : target_(target), axis_point_(axis_point), rings_(rings) {
+  /// `far_radius`: the impulse of contacts farther than it from the axis is also kept per step
+  /// (force_share_outside); 0 keeps none apart.
+  target_sensor(wall_handle target, vec3<double> axis_point, post::ring_grid rings, double far_radius = 0)
+      : target_(target), axis_point_(axis_point), rings_(rings), far_radius_(far_radius) {
     rings_.validate();
+    require(std::isfinite(far_radius) && far_radius >= 0, "moreau::jet::target_sensor",
+            "far_radius must be finite and >= 0", far_radius);
   }
 
   template <class World> void operator()(const World& w, const step_report&) {
     const std::size_t n_rings = rings_.ring_count();
     const std::size_t offset = ring_impulse_.size();
     ring_impulse_.resize(offset + n_rings, 0.0);
-    double total = 0;
+    double total = 0, far = 0;
     const auto contacts = w.contacts();
     for (std::size_t k = 0; k < contacts.size(); ++k) {
       if (!w.touches(k, target_)) continue;
@@ -41,9 +46,12 @@ class target_sensor {
         p_n = double(contacts[k].impulse);
       total += p_n;
       const vec3<double> x = w.bodies().position[contacts[k].a].template cast<double>() - axis_point_;
-      const std::size_t ring = rings_.ring_of(std::hypot(x.x(), x.y()));
+      const double r = std::hypot(x.x(), x.y());
+      const std::size_t ring = rings_.ring_of(r);
       if (ring < n_rings) ring_impulse_[offset + ring] += p_n;
+      if (far_radius_ > 0 && r > far_radius_) far += p_n;
     }
+    far_impulse_.push_back(far);
     time_.push_back(w.time());
     dt_.push_back(w.last_dt());
     force_.push_back(total / w.last_dt());
@@ -53,6 +61,24 @@ class target_sensor {
   [[nodiscard]] const std::vector<double>& forces() const noexcept { return force_; }  ///< F(t_n) [N]
   [[nodiscard]] const post::ring_grid& rings() const noexcept { return rings_; }
   [[nodiscard]] std::size_t step_count() const noexcept { return force_.size(); }
+  [[nodiscard]] double far_radius() const noexcept { return far_radius_; }
+  /// Σ p_n of ring i at step s [N s].
+  [[nodiscard]] double ring_impulse(std::size_t step, std::size_t ring) const noexcept {
+    return ring_impulse_[step * rings_.ring_count() + ring];
+  }
+
+  /// Share of the impulse on the target from contacts beyond far_radius, over the steps whose
+  /// start lies in [t_a, t_b) [-].
+  [[nodiscard]] double force_share_outside(double t_begin, double t_end) const {
+    double total = 0, far = 0;
+    for (std::size_t s = 0; s < force_.size(); ++s) {
+      const double start = time_[s] - dt_[s];
+      if (start < t_begin || start >= t_end) continue;
+      total += force_[s] * dt_[s];
+      far += far_impulse_[s];
+    }
+    return total > 0 ? far / total : 0.0;
+  }
 
   /// Time-averaged ring pressures P̄_i = Σ_{steps in [t_a, t_b)} Σ_ring p_n / ((t_b − t_a) A_i)
   /// and F̄ = Σ p_n/(t_b − t_a) over the whole target (MODEL.md eq. ring). A step belongs to the
@@ -92,7 +118,8 @@ class target_sensor {
   wall_handle target_;
   vec3<double> axis_point_;
   post::ring_grid rings_;
-  std::vector<double> time_, dt_, force_, ring_impulse_;
+  double far_radius_ = 0;
+  std::vector<double> time_, dt_, force_, ring_impulse_, far_impulse_;
 };
 
 }  // namespace moreau::jet
