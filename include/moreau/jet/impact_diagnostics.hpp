@@ -2,7 +2,8 @@
 // What happens where the jet meets the target (issue 23): an observer that samples the beads
 // every few flight steps and records, against time, the stagnant zone on the target (beads slower
 // than a fraction of v0 near it: count, height, width), the axial speed on the axis against height
-// above the target (the deceleration length), the radial speed of the outflow along the target,
+// above the target (the deceleration length) and the packing fraction of the jet's core against
+// height (how much the jet compacts as it stops), the radial speed of the outflow along the target,
 // and the jet radius in flight against distance from the exit (the share of the target force
 // outside r = 2R is the target sensor's: target_sensor::force_share_outside). summarize()
 // averages what lies in a time window (the footprint's plateau). fluid_limit() puts the
@@ -70,6 +71,7 @@ struct impact_sample {
   double stagnant_width = 0;            ///< largest bead-edge distance of the zone from the axis [m]
   std::vector<double> axis_speed_sum;   ///< Σ −v_z on the axis per height bin [m/s]
   std::vector<std::size_t> axis_count;  ///< beads per height bin [-]
+  std::vector<double> core_volume;      ///< Σ bead volume with the centre in the core r < axis_radius_fraction R, per height bin of d̄ [m³]
   std::vector<double> outflow_speed_sum;   ///< Σ v_r in the outflow layer per radius bin [m/s]
   std::vector<std::size_t> outflow_count;  ///< beads per radius bin [-]
   std::vector<double> flight_r2_sum;       ///< Σ r² of flying beads per distance-from-exit bin [m²]
@@ -87,6 +89,8 @@ struct impact_summary {
   std::vector<double> height;               ///< bin centres above the target [m]
   std::vector<double> axis_speed_ratio;     ///< ⟨−v_z⟩/v0 on the axis; NaN where no bead [-]
   double deceleration_length = 0;           ///< lowest height at which ⟨−v_z⟩/v0 ≥ 0.9, scanning down from above [m]
+  std::vector<double> core_height;          ///< centres of the core bins above the target, width d̄ [m]
+  std::vector<double> core_packing;         ///< packing fraction of the core r < axis_radius_fraction R, by centres [-]
   std::vector<double> radius;               ///< bin centres from the axis [m]
   std::vector<double> outflow_speed_ratio;  ///< ⟨v_r⟩/v0 in the outflow layer; NaN where no bead [-]
   std::vector<double> distance;             ///< bin centres below the exit [m]
@@ -118,6 +122,7 @@ class impact_diagnostics {
     s.time = w.time();
     s.axis_speed_sum.assign(n, 0.0);
     s.axis_count.assign(n, 0);
+    s.core_volume.assign(n, 0.0);
     s.outflow_speed_sum.assign(n, 0.0);
     s.outflow_count.assign(n, 0);
     s.flight_r2_sum.assign(n, 0.0);
@@ -139,6 +144,8 @@ class impact_diagnostics {
           s.axis_speed_sum[k] += -v.z();
           ++s.axis_count[k];
         }
+        if (const auto k = std::size_t(above / p_.mean_diameter); above >= 0 && k < n)
+          s.core_volume[k] += 4.0 / 3.0 * math::pi<double> * radius * radius * radius;
       }
       if (above < p_.outflow_layer_diameters * p_.mean_diameter && r > 0) {
         if (const auto k = std::size_t(r / bin); k < n) {
@@ -168,7 +175,7 @@ class impact_diagnostics {
     out.window_end = t_end;
     const std::size_t n = p_.bins;
     const double bin = p_.bin_width();
-    std::vector<double> axis(n, 0.0), outflow(n, 0.0), r2(n, 0.0), rmax(n, 0.0);
+    std::vector<double> axis(n, 0.0), outflow(n, 0.0), r2(n, 0.0), rmax(n, 0.0), core(n, 0.0);
     std::vector<std::size_t> axis_n(n, 0), outflow_n(n, 0), flight_n(n, 0);
     std::vector<double> rmax_n(n, 0.0);
     for (const auto& s : samples_) {
@@ -180,6 +187,7 @@ class impact_diagnostics {
       for (std::size_t k = 0; k < n; ++k) {
         axis[k] += s.axis_speed_sum[k];
         axis_n[k] += s.axis_count[k];
+        core[k] += s.core_volume[k];
         outflow[k] += s.outflow_speed_sum[k];
         outflow_n[k] += s.outflow_count[k];
       }
@@ -201,9 +209,13 @@ class impact_diagnostics {
       out.stagnant_width /= double(out.samples);
     }
     const double nan = std::numeric_limits<double>::quiet_NaN(), v0 = p_.exit_velocity;
+    const double core_radius = p_.axis_radius_fraction * p_.canon_radius;
+    const double core_bin_volume = math::pi<double> * core_radius * core_radius * p_.mean_diameter;
     out.deceleration_length = nan;
     for (std::size_t k = 0; k < n; ++k) {
       out.height.push_back((double(k) + 0.5) * bin);
+      out.core_height.push_back((double(k) + 0.5) * p_.mean_diameter);
+      out.core_packing.push_back(out.samples ? core[k] / (double(out.samples) * core_bin_volume) : nan);
       out.axis_speed_ratio.push_back(axis_n[k] ? axis[k] / double(axis_n[k]) / v0 : nan);
       out.radius.push_back((double(k) + 0.5) * bin);
       out.outflow_speed_ratio.push_back(outflow_n[k] ? outflow[k] / double(outflow_n[k]) / v0 : nan);
@@ -230,11 +242,11 @@ class impact_diagnostics {
   }
   static void write_profiles_csv(std::ostream& os, const impact_summary& s) {
     os << "bin,height_mm,axis_speed_ratio,radius_mm,outflow_speed_ratio,distance_from_exit_mm,flight_radius_mm,"
-          "flight_radius_max_mm\n";
+          "flight_radius_max_mm,core_height_mm,core_packing\n";
     for (std::size_t k = 0; k < s.height.size(); ++k)
       os << k << ',' << s.height[k] * 1e3 << ',' << s.axis_speed_ratio[k] << ',' << s.radius[k] * 1e3 << ','
          << s.outflow_speed_ratio[k] << ',' << s.distance[k] * 1e3 << ',' << s.flight_radius[k] * 1e3 << ','
-         << s.flight_radius_max[k] * 1e3 << '\n';
+         << s.flight_radius_max[k] * 1e3 << ',' << s.core_height[k] * 1e3 << ',' << s.core_packing[k] << '\n';
   }
 
  private:
