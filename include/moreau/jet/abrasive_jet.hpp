@@ -72,7 +72,7 @@ struct jet_parameters {
   double abrasive_friction = 0.4;        ///< μ abrasive–abrasive and abrasive–wall [-]
   double water_friction = 0.05;          ///< μ of any pair with a water bead ("equivalent fluid") [-]
   std::optional<double> target_friction;  ///< μ bead–target; unset: the pair rule above (μ_w for water beads, μ for abrasive) [-]
-  bool canon_in_flight = true;           ///< the canon stays as a wall during the flight (false: withdrawn at launch) [-]
+  bool canon_in_flight = false;          ///< the canon stays a wall during the flight; false: withdrawn at launch (docs/model.md) [-]
   // Numerics
   double theta = 0.5;                    ///< Moreau–Jean θ [-]
   double time_step = 0.0;                ///< Δt [s]; 0 = v0 Δt = displacement_fraction · r_min
@@ -480,30 +480,39 @@ struct window_rule {
   const double mean_diameter = 0.5 * (run.parameters.bead_diameter_min + run.parameters.bead_diameter_max);
   const auto samples = static_cast<std::size_t>(
       std::max(1.0, std::round(rule.transit_times * mean_diameter / (run.exit_velocity * run.time_step))));
-  // Mask the front and the inactive part: find_plateau breaks runs at non-positive samples.
-  std::vector<double> masked = sensor.forces();
+  // The search runs on the steps after the footprint has formed (a sub-series, so that no
+  // moving average mixes the transient in), with the inactive part masked: find_plateau breaks
+  // runs at non-positive samples.
+  const auto formation_steps = static_cast<std::size_t>(std::round(
+      rule.formation_jet_radii * 0.5 * run.parameters.canon_diameter / (run.exit_velocity * run.time_step)));
+  const std::span<const double> forces = sensor.forces();
+  std::size_t first_impact = 0;
+  while (first_impact < forces.size() && !(forces[first_impact] > 0)) ++first_impact;
+  const std::size_t formed = std::min(forces.size(), first_impact + formation_steps);
+  require(forces.size() - formed >= 2, "moreau::jet::analyze",
+          "the run ends before the footprint has formed (window_rule::formation_jet_radii); steps after it",
+          forces.size() - formed);
+  std::vector<double> masked(forces.begin() + std::ptrdiff_t(formed), forces.end());
   {
-    const auto front = static_cast<std::size_t>(std::round(
-        rule.formation_jet_radii * 0.5 * run.parameters.canon_diameter / (run.exit_velocity * run.time_step)));
-    std::size_t first_impact = 0;
-    while (first_impact < masked.size() && !(masked[first_impact] > 0)) ++first_impact;
-    const std::size_t front_end = std::min(masked.size(), first_impact + front);
-    std::fill(masked.begin(), masked.begin() + std::ptrdiff_t(front_end), 0.0);
-    std::vector<double> smooth(masked.size(), 0.0);
-    double sum = 0, peak = 0;
-    for (std::size_t i = 0; i < masked.size(); ++i) {
-      sum += masked[i];
-      if (i >= samples) sum -= masked[i - samples];
-      smooth[i] = sum / double(std::min(i + 1, samples));
+    const std::size_t n = masked.size(), h_lo = (samples - 1) / 2, h_hi = samples - 1 - h_lo;
+    std::vector<double> prefix(n + 1, 0.0), smooth(n);
+    for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + masked[i];
+    double peak = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = i >= h_lo ? i - h_lo : 0, b = std::min(n - 1, i + h_hi);
+      smooth[i] = (prefix[b + 1] - prefix[a]) / double(b - a + 1);
       peak = std::max(peak, smooth[i]);
     }
     require(peak > 0, "moreau::jet::analyze",
-            "no force reached the target once the footprint had formed (window_rule::formation_jet_radii); peak force", peak);
-    for (std::size_t i = 0; i < masked.size(); ++i)
+            "no force reached the target once the footprint had formed (window_rule::formation_jet_radii); peak force",
+            peak);
+    for (std::size_t i = 0; i < n; ++i)
       if (smooth[i] < rule.active_fraction * peak) masked[i] = 0.0;
   }
-  out.window = post::find_plateau(sensor.times(), masked,
-                                  {.moving_average_samples = samples, .relative_band = rule.relative_band});
+  const std::span<const double> times = std::span(sensor.times()).subspan(formed);
+  out.window = post::find_plateau(times, masked, {.moving_average_samples = samples, .relative_band = rule.relative_band});
+  out.window.first += formed;
+  out.window.last += formed;
   // The sensor stamps each step at its end; the window covers the steps first..last.
   const double t_a = sensor.times()[out.window.first] - run.time_step;
   const double t_b = sensor.times()[out.window.last];
