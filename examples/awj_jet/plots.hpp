@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // PNG plots of awj_jet when gnuplot is on the PATH (Debian: gnuplot-nox): the ring pressures
-// with the Gaussian fit (the paper's Fig. 6), F(t) with the stabilized window (Fig. 5), and F
-// and rG against h and Cv with eq. 5 and the mass-conservation variant (Figs. 7–8). Each plot
+// with the Gaussian fit (the paper's Fig. 6), F(t) with the stabilized window (Fig. 5), and F,
+// rG and Pmax against h and Cv with eq. 5 and the fluid limits (Figs. 7–8). Each plot
 // is a gnuplot script written beside the CSV it reads, so it can be rerun or edited by hand;
 // without gnuplot the scripts are still written and the program says so once.
 #pragma once
@@ -66,24 +66,38 @@ inline void force_history(const std::filesystem::path& dir, const std::string& f
              ") with lines lw 2 dt 2 lc rgb 'black' title 'window mean'\n");
 }
 
-/// Figs. 7–8: F and rG against h (Cv = 0) and against Cv (h = 10 mm), from study.csv.
+/// Figs. 7–8: F, rG and Pmax against h (Cv = 0) and against Cv (h = 10 mm), from study.csv
+/// (error bars: the standard errors of the seed ensemble), with eq. 5 and the mass-conservation
+/// variant for F, and the fluid limits √2 R and ½ρ_mix v² for rG and Pmax.
 inline void study(const std::filesystem::path& dir) {
   const std::string margins = "set offsets graph 0.04, graph 0.04, graph 0.05, graph 0.05\n";  // end bars visible
   const std::string at_h = "($2 == 0 ? $1 : 1/0)", at_cv = "($1 == 10 ? $2 : 1/0)";
+  const std::string head = margins + "set key bottom left\n";
+  const auto axes = [&](const std::string& title, const std::string& label, const std::string& y) {
+    return head + "set title '" + title + "'\nset xlabel '" + label + "'\nset ylabel '" + y + "'\n";
+  };
   const auto force = [&](const std::string& x, const std::string& title, const std::string& label) {
-    return margins + "set title '" + title + "'\nset xlabel '" + label + "'\nset ylabel 'F [N]'\n" +
-           "plot 'study.csv' every ::1 using " + x + ":4:5 with yerrorbars pt 7 title 'simulated (mean, std)', \\\n" +
-           "     '' every ::1 using " + x + ":13 with linespoints title 'eq. 5', \\\n" +
-           "     '' every ::1 using " + x + ":14 with linespoints title 'mass conservation'\n";
+    return axes(title, label, "F [N]") + "plot 'study.csv' every ::1 using " + x +
+           ":4:5 with yerrorbars pt 7 title 'simulated (pooled, standard error)', \\\n" + "     '' every ::1 using " +
+           x + ":21 with linespoints title 'eq. 5', \\\n" + "     '' every ::1 using " + x +
+           ":22 with linespoints title 'mass conservation'\n";
   };
   const auto radius = [&](const std::string& x, const std::string& title, const std::string& label) {
-    return margins + "set title '" + title + "'\nset xlabel '" + label + "'\nset ylabel 'r_G [mm]'\n" +
-           "plot 'study.csv' every ::1 using " + x + ":6:7 with yerrorbars pt 7 title 'simulated (mean, std)'\n";
+    return axes(title, label, "r_G [mm]") + "plot 'study.csv' every ::1 using " + x +
+           ":6:7 with yerrorbars pt 7 title 'simulated (pooled, standard error)', \\\n" + "     '' every ::1 using " +
+           x + ":($6/$15) with lines dt 2 title 'fluid limit sqrt(2) R'\n";
+  };
+  const auto peak = [&](const std::string& x, const std::string& title, const std::string& label) {
+    return axes(title, label, "P_max [MPa]") + "plot 'study.csv' every ::1 using " + x +
+           ":8:9 with yerrorbars pt 7 title 'simulated (pooled, standard error)', \\\n" + "     '' every ::1 using " +
+           x + ":($8/$16) with lines dt 2 title 'fluid limit rho v^2/2'\n";
   };
   render(dir, "study_force_h", force(at_h, "F against stand-off (Cv = 0)", "h [mm]"));
   render(dir, "study_rg_h", radius(at_h, "Gaussian radius against stand-off (Cv = 0)", "h [mm]"));
+  render(dir, "study_pmax_h", peak(at_h, "peak pressure against stand-off (Cv = 0)", "h [mm]"));
   render(dir, "study_force_cv", force(at_cv, "F against abrasive ratio (h = 10 mm)", "Cv [%]"));
   render(dir, "study_rg_cv", radius(at_cv, "Gaussian radius against abrasive ratio (h = 10 mm)", "Cv [%]"));
+  render(dir, "study_pmax_cv", peak(at_cv, "peak pressure against abrasive ratio (h = 10 mm)", "Cv [%]"));
 }
 
 }  // namespace awj_plots
