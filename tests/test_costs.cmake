@@ -13,7 +13,7 @@ set_tests_properties("physics.polyhedral jet: grains in the sample, target impul
                      PROPERTIES COST 60)
 set_tests_properties("physics.over-relaxed NLGS keeps every impulse in the Coulomb cone"
                      PROPERTIES COST 54)
-set_tests_properties("physics.the AWJ model on a short column: momentum balance and a Gaussian footprint"
+set_tests_properties("physics.the jet's impulse on the target is its momentum at arrival, and falls with h as drag predicts"
                      PROPERTIES COST 53)
 set_tests_properties("physics.Hertz-Mindlin and NSCD agree on a settled pile"
                      PROPERTIES COST 53)
@@ -27,5 +27,7 @@ set_tests_properties("physics.the industrial jet at 855 m/s stays on the right s
                      PROPERTIES COST 22)
 set_tests_properties("physics.the AWJ run is reproducible from its seed"
                      PROPERTIES COST 22)
-set_tests_properties("physics.default AWJ scene, 6 seeds: mean momentum balance and force within 5 percent"
+set_tests_properties("physics.default AWJ scene, 6 seeds: momentum, footprint band, fluid limit at h = 0"
                      PROPERTIES COST 60)
+set_tests_properties("physics.abrasive raises the force on the target as the mixture density"
+                     PROPERTIES COST 55)

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 #include <moreau/jet.hpp>
 
@@ -42,50 +44,68 @@ TEST_CASE("phase assignment: mixture density exact, abrasive granulometry = pare
   CHECK_THROWS_AS(jet::assign_phases(radii, V, {.abrasive_volume_ratio = 1.2}), moreau::error);
 }
 
-// The whole model on a short column (≈ 2.5 mm, ~190 beads) at h = 2 mm: the mean force on the
-// target is of the order of the momentum flux ρ_mix S v0 v(h) (MODEL.md §8.2 check 5), the
-// footprint is fitted by a Gaussian with rG of the order of the canon radius, and every step
-// converged. One seed of so short a column scatters widely: over seeds 1–12 the balance spread
-// 0.91–1.19 and the fit correlation 76.7–99.7 %, so the former bounds (10 %, > 90 %) failed for
-// 6 of the 12 seeds and held for seed 1 by luck (0.97, 93.9 %). The bounds are now 25 % and
-// > 60 %, outside that spread; the 5 % balance is checked on the mean of six seeds of the
-// reference scene below (release run only: this test is the one the sanitizers run).
-TEST_CASE("the AWJ model on a short column: momentum balance and a Gaussian footprint", "[jet][physics]") {
-  jet::jet_parameters p;
-  p.column_height = 2.5e-3;
-  p.standoff = 2e-3;
-  p.sweeps_per_check = 10;
-  const auto run = jet::run_jet(p);
-  const auto r = jet::analyze(run);
-  INFO("beads " << run.sample.beads << " F " << r.profile.mean_force << " balance " << r.momentum_balance << " rG "
-                << r.fit.gaussian_radius << " corr " << r.fit.correlation_percent);
-  CHECK(run.sample.beads > 150);
-  CHECK(run.sample.packing_fraction >= 0.50);
-  CHECK(run.sample.packing_fraction <= 0.64);
-  CHECK(r.momentum_balance == Approx(1.0).epsilon(0.25));
-  CHECK(r.fit.correlation_percent > 60.0);
-  CHECK(r.fit.gaussian_radius > 0.5 * p.canon_diameter / 2);
-  CHECK(r.fit.gaussian_radius < 3.0 * p.canon_diameter / 2);
-  CHECK(r.fit.peak_pressure == Approx(r.profile.mean_force / (math::pi<double> * std::pow(r.fit.gaussian_radius, 2))));
-  CHECK(run.flight.unconverged_steps == 0);
-  CHECK(run.flight.max_interpenetration < 1e-3);
-  // Eq. 5 and its mass-conservation variant differ by exp(−h/λ̄) exactly.
-  CHECK(r.force_eq5 / r.force_mass_conservation == Approx(std::exp(-p.standoff / run.sample.mean_drag_length)));
+// The jet's impulse on the target is the momentum it arrives with (e = 0: nothing bounces), and
+// falls with h as the quadratic drag of every bead predicts (MODEL.md eq. 3): Σ m_k v0
+// exp(−h/λ_k), contacts in flight only passing momentum between beads. Short column (1.5 mm),
+// seeds 1–3 at h = 0 and 10 mm: J / (Σ m_k v0 e^{−h/λ_k}) = 0.994–0.998 (the rest is the
+// downward momentum left in the beads still sliding on the target when the run ends), so the
+// bounds are 0.99 and 1 + 5e-4 (no momentum is created: gravity adds 5e-5 over the flight).
+// The mean J/(M v0) falls from h = 0 to 10 mm by 0.89 % against 1.02 % predicted, and the test
+// asks for more than half the predicted fall: one seed's noise is 0.15 %.
+TEST_CASE("the jet's impulse on the target is its momentum at arrival, and falls with h as drag predicts",
+          "[jet][physics]") {
+  double mean_impulse[2] = {0, 0}, mean_predicted[2] = {0, 0};
+  const double standoffs[2] = {0.0, 10e-3};
+  for (int k = 0; k < 2; ++k)
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      jet::jet_parameters p;
+      p.column_height = 1.5e-3;
+      p.standoff = standoffs[k];
+      p.seed = seed;
+      double mass = 0, arriving = 0;
+      bool first = true;
+      const auto weigh = [&](const world<jet::jet_config>& w, const step_report&) {
+        if (!std::exchange(first, false))
+          return;
+        for (std::size_t i = 0; i < w.body_count(); ++i) {
+          const double m = 1 / w.bodies().inverse_mass[i];
+          mass += m;
+          arriving += m * std::exp(-p.standoff * drag::quadratic::inverse_length(w.bodies().shape[i].radius, m,
+                                                                                  w.parameters().drag));
+        }
+      };
+      const auto run = jet::run_jet(p, jet::no_progress{}, weigh);
+      double impulse = 0;
+      for (const double f : run.sensor->forces()) impulse += f * run.time_step;
+      const double ratio = impulse / (arriving * run.exit_velocity);
+      INFO("h " << p.standoff << " seed " << seed << " J/(M v0) " << impulse / (mass * run.exit_velocity)
+                << " predicted " << arriving / mass << " ratio " << ratio);
+      CHECK(ratio > 0.99);
+      CHECK(ratio < 1.0005);
+      CHECK(run.flight.unconverged_steps == 0);
+      // At h = 0 the front starts on the target at v0, so the first step moves it by the θ = 0.5
+      // half step, ½ v0 Δt, into the plane (measured 0.0097 r at v0 Δt = 0.02 r_min, 0.0048 r at
+      // 0.01 r_min); past the first step contacts are resolved as at h > 0.
+      CHECK(run.flight.max_interpenetration < (p.standoff > 0 ? 1e-3 : 0.55 * p.displacement_fraction));
+      mean_impulse[k] += impulse / (mass * run.exit_velocity) / 3;
+      mean_predicted[k] += arriving / mass / 3;
+    }
+  const double predicted_fall = mean_predicted[0] - mean_predicted[1];
+  INFO("fall of J/(M v0) " << mean_impulse[0] - mean_impulse[1] << " predicted " << predicted_fall);
+  CHECK(mean_impulse[0] - mean_impulse[1] > 0.5 * predicted_fall);
 }
 
-// h = 0: the target closes the tube. With the canon ending 5 mean diameters above the target
-// the beads escape sideways and the force stays at the momentum flux (a one-bead slit clogged:
-// F fell below 5 N within 10 µs); the plateau search starts after the first-step spike of the
-// whole column. The target field VTK series has one file per written step plus the window.
+// h = 0: the target is at the exit plane and the canon is withdrawn at launch (docs/model.md),
+// so the jet is free and the force stays at the momentum flux. One sample of a 2.5 mm column
+// scatters widely: over seeds 1–12 one run's balance spread 0.81–1.35 (mean 0.97, SD 0.14), so
+// the mean of three has a standard error of 0.08, and the bounds are 4 of them around 1. The
+// canon left in place over the target (--canon-in-flight 1 with a one-bead slit) clogs: F fell
+// below 5 N within 10 µs, a balance near 0.1. The target field VTK series has one file per
+// written step plus the window.
 TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series lines up", "[jet][physics]") {
   jet::jet_parameters p;
   p.column_height = 2.5e-3;
   p.standoff = 0;
-  // One sample at h = 0 scatters widely (the study: 42.4 ± 7.1 N over 3 seeds), so the balance
-  // is asserted on the mean of three. A clogged mouth lets F fall below 5 N in 10 µs (a balance
-  // near 0.1), and that is what the bounds catch: over seeds 1–12 one run's balance spread
-  // 0.53–1.12 (mean 0.90), and the means of the four triples 0.84–0.99, so the former ±15 %
-  // around 1 failed for one triple of four.
   jet::jet_run run;
   jet::jet_result r;
   double balance = 0;
@@ -93,17 +113,17 @@ TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series
     p.seed = seed;
     run = jet::run_jet(p);
     r = jet::analyze(run);
-    const double transit = 0.18e-3 / run.exit_velocity;
+    const double formed = 3.5 * p.canon_diameter / 2 / run.exit_velocity;  // window_rule::formation_jet_radii
     const double first_impact = run.sensor->times().front();  // the target is touched at once
     INFO("seed " << seed << " F " << r.profile.mean_force << " balance " << r.momentum_balance << " window "
                  << r.profile.window_begin << " .. " << r.profile.window_end << " first " << first_impact);
-    CHECK(r.profile.window_begin >= first_impact + 0.9 * transit);
-    CHECK(r.profile.window_end - r.profile.window_begin > 4 * transit);
+    CHECK(r.profile.window_begin >= first_impact + 0.99 * formed);
+    CHECK(r.profile.window_end - r.profile.window_begin > formed / 2);
     CHECK(run.flight.unconverged_steps == 0);
     balance += r.momentum_balance / 3;
   }
-  CHECK(balance > 0.6);
-  CHECK(balance < 1.4);
+  CHECK(balance > 0.68);
+  CHECK(balance < 1.32);
 
   const auto prefix = (std::filesystem::temp_directory_path() / "moreau_target_field").string();
   const std::uint64_t every = 2000;
@@ -145,43 +165,114 @@ TEST_CASE("the AWJ run is reproducible from its seed", "[jet][determinism]") {
   CHECK(c.sensor->forces() != a.sensor->forces());
 }
 
-// The reference scene itself (MODEL.md §7, h = 10 mm, Cv = 0), over an ensemble of 6 seeds:
-// the mean plateau force equals the momentum flux ρ S v0 v(h) within 5 % (MODEL.md §8.2 item 5),
-// and it matches eq. 5 within 5 %. One seed is not enough for a 5 % test: seeds 1–6 give
-// F = 42.3–47.1 N (eq. 5: 45.1 N, spread 4.6 %) and balances 0.926–1.033, so seed 1 alone
-// passed at 4.5 % and a change of rounding alone (another order of the candidate pairs) moved
-// it to 5.2 %. The mean of 6 has a spread of about 1.9 %, under half the tolerance: over two
-// such samples of 6 (both orders) the means were −0.4 % and +1.5 % off eq. 5, balances 0.984
-// and 1.003. About 6 × 7 s in Release; left out of the sanitizer run (CMakePresets.json).
-TEST_CASE("default AWJ scene, 6 seeds: mean momentum balance and force within 5 percent", "[jet][physics]") {
-  const std::array<std::uint64_t, 6> seeds{1, 2, 3, 4, 5, 6};
-  const auto e = jet::run_ensemble(jet::jet_parameters{}, seeds);
-  double balance = 0, force_over_eq5 = 0, lowest_correlation = 100;
-  for (const auto& r : e.runs) {
-    balance += r.momentum_balance / double(e.runs.size());
-    force_over_eq5 += r.profile.mean_force / r.force_eq5 / double(e.runs.size());
-    lowest_correlation = std::min(lowest_correlation, r.fit.correlation_percent);
+// The Gaussian fit of a flat disc of radius R at ρv² (the ballistic limit: beads that stop one by
+// one, no lateral transfer), on the rings of the reference scene, F forced.
+double ballistic_gaussian_radius(const jet::jet_parameters& p, double force) {
+  const post::ring_grid& g = p.rings;
+  const double R = p.canon_diameter / 2;
+  std::vector<double> inner, outer, pressure;
+  for (std::size_t i = 0; i < g.ring_count(); ++i) {
+    inner.push_back(g.inner_radius(i));
+    outer.push_back(g.outer_radius(i));
+    const double covered = std::clamp(R, inner.back(), outer.back());  // the part of the ring inside R
+    pressure.push_back(force / (math::pi<double> * R * R) * (covered * covered - inner.back() * inner.back()) /
+                       (outer.back() * outer.back() - inner.back() * inner.back()));
   }
-  INFO("F " << e.force.mean << " +- " << e.force.standard_deviation << " N, mean F / eq. 5 " << force_over_eq5
-            << ", mean balance " << balance << ", mean correlation " << e.correlation_percent.mean
-            << " %, lowest " << lowest_correlation << " %");
-  CHECK(balance == Approx(1.0).epsilon(0.05));
-  CHECK(force_over_eq5 == Approx(1.0).epsilon(0.05));
-  // The fit of one seed varies too: 96.3–99.9 % over these seeds, 94.7 % for one of them built
-  // with fused multiply-adds. The mean is steadier (98.7 %, 98.9 % in the two orders).
-  CHECK(e.correlation_percent.mean > 97.0);
-  CHECK(lowest_correlation > 90.0);
+  return post::fit_gaussian(inner, outer, pressure, force).gaussian_radius;
 }
 
-// The industrial jet (p = 380 MPa, v0 ≈ 855 m/s, MODEL.md §7 extreme variant) on a short
-// column: no bead ever gets through the target plane (no tunnelling at the default step),
-// no NaN, every step converged, and the force is of the order of the momentum flux.
+// The reference scene (MODEL.md §7, Cv = 0) over ensembles of 6 seeds at h = 10 mm and h = 0,
+// each footprint the fit of its seed-averaged rings (post::pool_profiles).
+// - Momentum: at h = 10 mm the pooled force is the momentum flux ρ S v0 v(h) within 5 % (MODEL.md
+//   §8.2 item 5) and eq. 5 within 5 %; its standard error is 1.1 % (10 seeds: 44.93 ± 0.48 N).
+// - Footprint band: 10 seeds at h = 10 mm gave rG = 0.462 ± 0.007 mm and Pmax = 67.1 ± 2.3 MPa
+//   (standard errors; seeds 11–20: see docs/model.md), so 6 seeds have standard errors of about
+//   0.009 mm and 2.9 MPa, and the bands are 4 of them around those means.
+// - Fluid limit at h = 0 (MODEL.md §8.3): rG/(√2 R) and Pmax/(½ρv0²) measured 0.867 ± 0.021
+//   and 1.31 ± 0.07 (10 seeds); the bands are 4 standard errors of 6 seeds around them. The
+//   physics bound that does not rest on a measurement: the jet is nearer the perfect fluid than
+//   the ballistic disc, rG > √(rG_fluid rG_ballistic) and Pmax < √(P_fluid P_ballistic).
+// - Trend (MODEL.md §8.2): rG does not shrink from h = 0 to 10 mm beyond 3 standard errors of
+//   the difference.
+// - Fit quality: the pooled correlation is at least the paper's lowest, 98.5 %.
+// About 6 × 8 s + 6 × 2.5 s in Release; left out of the sanitizer run (CMakePresets.json).
+TEST_CASE("default AWJ scene, 6 seeds: momentum, footprint band, fluid limit at h = 0", "[jet][physics]") {
+  const std::array<std::uint64_t, 6> seeds{1, 2, 3, 4, 5, 6};
+  const jet::jet_parameters reference{};
+  jet::jet_parameters at_exit{};
+  at_exit.standoff = 0;
+  const auto far = jet::run_ensemble(reference, seeds);
+  const auto near = jet::run_ensemble(at_exit, seeds);
+  const auto& r10 = far.pooled;
+  const auto& r0 = near.pooled;
+  const auto& first = far.runs.front();
+  INFO("h = 10 mm: F " << r10.profile.mean_force << " +- " << r10.force_standard_error << " N (eq. 5 "
+                       << first.force_eq5 << ", mass conservation " << first.force_mass_conservation << "), rG "
+                       << r10.fit.gaussian_radius << " +- " << r10.gaussian_radius_standard_error << " m, Pmax "
+                       << r10.fit.peak_pressure << " +- " << r10.peak_pressure_standard_error << " Pa, correlation "
+                       << r10.fit.correlation_percent << " %");
+  CHECK(r10.profile.mean_force / first.force_mass_conservation == Approx(1.0).epsilon(0.05));
+  CHECK(r10.profile.mean_force / first.force_eq5 == Approx(1.0).epsilon(0.05));
+  CHECK(r10.fit.gaussian_radius == Approx(0.462e-3).margin(4 * 0.009e-3));
+  CHECK(r10.fit.peak_pressure == Approx(67.1e6).margin(4 * 2.9e6));
+  CHECK(r10.fit.correlation_percent >= 98.5);
+
+  const double R = reference.canon_diameter / 2;
+  const double speed = reference.launch_velocity();
+  const auto fluid = jet::fluid_limit(r0.fit.gaussian_radius, r0.fit.peak_pressure, R,
+                                      near.runs.front().mixture_density, speed);
+  const double rg_fluid = std::sqrt(2.0) * R, p_fluid = 0.5 * near.runs.front().mixture_density * speed * speed;
+  const double rg_ballistic = ballistic_gaussian_radius(reference, r0.profile.mean_force);
+  const double p_ballistic = r0.profile.mean_force / (math::pi<double> * rg_ballistic * rg_ballistic);
+  INFO("h = 0: F " << r0.profile.mean_force << " +- " << r0.force_standard_error << " N, rG " << r0.fit.gaussian_radius
+                   << " +- " << r0.gaussian_radius_standard_error << " m (fluid " << rg_fluid << ", ballistic "
+                   << rg_ballistic << "), Pmax " << r0.fit.peak_pressure << " +- " << r0.peak_pressure_standard_error
+                   << " Pa (fluid " << p_fluid << ", ballistic " << p_ballistic << "), ratios "
+                   << fluid.gaussian_radius_ratio << ", " << fluid.peak_pressure_ratio);
+  CHECK(r0.profile.mean_force / near.runs.front().force_mass_conservation == Approx(1.0).epsilon(0.05));
+  CHECK(r0.fit.gaussian_radius > std::sqrt(rg_fluid * rg_ballistic));
+  CHECK(r0.fit.peak_pressure < std::sqrt(p_fluid * p_ballistic));
+  CHECK(fluid.gaussian_radius_ratio == Approx(0.867).margin(4 * 0.027));
+  CHECK(fluid.peak_pressure_ratio == Approx(1.31).margin(4 * 0.09));
+  CHECK(r0.fit.correlation_percent >= 98.5);
+  const double difference_se = std::hypot(r0.gaussian_radius_standard_error, r10.gaussian_radius_standard_error);
+  CHECK(r10.fit.gaussian_radius > r0.fit.gaussian_radius - 3 * difference_se);
+}
+
+// Trend of MODEL.md §8.2: F rises with Cv. At h = 0, Cv = 5 % raises the mixture density by
+// 15.5 % and so the momentum flux; 10 seeds each: F = 45.36 ± 0.57 N at Cv = 0 and 53.78 ± 0.94
+// N at 5 % (ratio 1.186 against 1.155), so the ratio must lie within 4 standard errors
+// (0.026 on the ratio) of the mixture-density ratio, which a mass lost or doubled in the phase
+// assignment breaks.
+TEST_CASE("abrasive raises the force on the target as the mixture density", "[jet][physics]") {
+  std::array<std::uint64_t, 10> seeds{};
+  std::iota(seeds.begin(), seeds.end(), std::uint64_t{1});
+  jet::jet_parameters water{};
+  water.standoff = 0;
+  jet::jet_parameters garnet = water;
+  garnet.abrasive_volume_ratio = 0.05;
+  const auto w = jet::run_ensemble(water, seeds);
+  const auto g = jet::run_ensemble(garnet, seeds);
+  const double ratio = g.pooled.profile.mean_force / w.pooled.profile.mean_force;
+  const double density_ratio = g.runs.front().mixture_density / w.runs.front().mixture_density;
+  const double se = ratio * std::hypot(g.pooled.force_standard_error / g.pooled.profile.mean_force,
+                                       w.pooled.force_standard_error / w.pooled.profile.mean_force);
+  INFO("F " << w.pooled.profile.mean_force << " -> " << g.pooled.profile.mean_force << " N, ratio " << ratio << " +- "
+            << se << ", mixture density ratio " << density_ratio);
+  CHECK(ratio > 1.0);
+  CHECK(ratio == Approx(density_ratio).margin(4 * 0.026));
+}
+
+// The industrial jet (p = 380 MPa, v0 ≈ 855 m/s, MODEL.md §7 extreme variant) on the reference
+// column at h = 2 mm: no bead ever gets through the target plane (no tunnelling at the default
+// step), no NaN, every step converged, and the force is the momentum flux. The column is the
+// reference one because a 1.5 mm plug passes in 2 µs, about the time the footprint takes to form
+// (3.5 R/v0 = 1.6 µs at 855 m/s): its window fell on the tail (balance 0.39 for seed 1). Over
+// seeds 1–10 one run's balance is 0.94–1.06 (SD 0.037), so the bounds are 0.85 and 1.15 (4 SD).
 TEST_CASE("the industrial jet at 855 m/s stays on the right side of the target", "[jet][stability]") {
   jet::jet_parameters p;
   p.pressure = 380e6;
-  p.column_height = 1.5e-3;
   p.standoff = 2e-3;
-  p.sweeps_per_check = 10;
   const double plane = -p.standoff;
   double lowest = 1;
   bool finite = true;
@@ -197,9 +288,7 @@ TEST_CASE("the industrial jet at 855 m/s stays on the right side of the target",
   CHECK(lowest > -1e-3 * p.bead_diameter_min);
   CHECK(run.flight.unconverged_steps == 0);
   const auto r = jet::analyze(run);
-  // "Of the order of": on this short column the balance of one seed spreads widely, 0.56–0.87
-  // over seeds 1–10 (mean 0.75; the same under another order of the candidate pairs), so the
-  // bounds are 0.5 and 1.5, which a lost or a doubled impulse still breaks.
-  CHECK(r.momentum_balance > 0.5);
-  CHECK(r.momentum_balance < 1.5);
+  INFO("F " << r.profile.mean_force << " N, balance " << r.momentum_balance);
+  CHECK(r.momentum_balance > 0.85);
+  CHECK(r.momentum_balance < 1.15);
 }
