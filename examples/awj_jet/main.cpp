@@ -103,7 +103,7 @@ void print_help() {
   std::printf("  %-18s %-6s %s\n", "--out", "dir", "folder of every file written (default .)");
   std::printf("  %-18s %-6s %s\n", "--csv", "file", "write F(t) of a single run as t_s,F_N");
   std::printf("  %-18s %-6s %s\n", "--plots", "", "single run: rings.csv, force.csv and, with gnuplot, rings.png, force.png (a study always plots)");
-  std::printf("  %-18s %-6s %s\n", "--diagnostics", "", "sample the impact: stagnant zone, axial speed on the axis, outflow, jet radius in flight (impact_*.csv; rings_t.csv: ring pressures against t)");
+  std::printf("  %-18s %-6s %s\n", "--diagnostics", "", "sample the impact: stagnant zone, axial speed and packing on the axis, outflow, jet radius in flight (impact_*.csv, rings_t.csv: ring pressures against t; PNGs with gnuplot)");
   std::printf("  %-18s %-6s %s\n", "--vtk", "prefix", "write the particles (<prefix>_NNNNNN.vtk) and the target pressure field (<prefix>_target_*.vtk) for ParaView");
   std::printf("  %-18s %-6s %s\n", "--vtk-every", "-", "steps between two VTK files (default 500)");
   std::printf("  %-18s %-6s %s\n", "--help", "", "this list");
@@ -452,12 +452,15 @@ int main(int argc, char** argv) {
     }
     print_result_line(r);
     if (diagnostics) {
-      std::ofstream history(out_dir / "impact_history.csv"), profiles(out_dir / "impact_profiles.csv");
-      r.diagnostics.front().write_history_csv(history);
-      moreau::jet::impact_diagnostics::write_profiles_csv(profiles, r.impact.front());
+      {  // closed before gnuplot reads them
+        std::ofstream history(out_dir / "impact_history.csv"), profiles(out_dir / "impact_profiles.csv");
+        r.diagnostics.front().write_history_csv(history);
+        moreau::jet::impact_diagnostics::write_profiles_csv(profiles, r.impact.front());
+      }
       write_ring_history(out_dir / "rings_t.csv", r.runs.front(), 0.5e-6);
       for (std::size_t k = 1; k < r.runs.size(); ++k)
         write_ring_history(out_dir / ("rings_t_seed" + std::to_string(p.seed + k) + ".csv"), r.runs[k], 0.5e-6);
+      awj_plots::impact(out_dir);
       std::printf("diagnostics: wrote impact_history.csv, impact_profiles.csv, rings_t.csv (first seed)%s\n",
                   r.runs.size() > 1 ? " and rings_t_seed<N>.csv (the others)" : "");
     }

@@ -100,4 +100,35 @@ inline void study(const std::filesystem::path& dir) {
   render(dir, "study_pmax_cv", peak(at_cv, "peak pressure against abrasive ratio (h = 10 mm)", "Cv [%]"));
 }
 
+/// The impact diagnostics (`--diagnostics`): axial speed and core packing against height above
+/// the target, outflow speed along it, jet radius in flight, the stagnant zone against t, and
+/// the pressure of the inner rings against t (Fig. 5 ring by ring), from impact_profiles.csv,
+/// impact_history.csv and rings_t.csv.
+inline void impact(const std::filesystem::path& dir) {
+  render(dir, "impact_axis",
+         "set title 'on the axis (r < R/2): speed and packing against height above the target'\n"
+         "set xlabel 'height above the target [mm]'\nset ylabel '-v_z / v0, packing fraction'\nset key top left\n"
+         "plot 'impact_profiles.csv' every ::1 using 2:3 with linespoints pt 7 title '-v_z / v0 (window mean)', \\\n"
+         "     '' every ::1 using 9:10 with linespoints pt 5 title 'packing fraction of the core'\n");
+  render(dir, "impact_outflow",
+         "set title 'outflow along the target (centres within 2 mean diameters of it)'\n"
+         "set xlabel 'r [mm]'\nset ylabel 'v_r / v0'\nset key top left\n"
+         "plot 'impact_profiles.csv' every ::1 using 4:5 with linespoints pt 7 title 'v_r / v0 (window mean)'\n");
+  render(dir, "impact_flight",
+         "set title 'jet radius in flight (beads more than 3 R above the target)'\n"
+         "set xlabel 'distance below the exit [mm]'\nset ylabel 'radius [mm]'\nset key bottom left\n"
+         "plot 'impact_profiles.csv' every ::1 using 6:7 with linespoints pt 7 title 'sqrt(2 <r^2>)', \\\n"
+         "     '' every ::1 using 6:8 with linespoints pt 5 title 'outermost bead edge'\n");
+  render(dir, "impact_stagnant",
+         "set title 'stagnant zone: beads slower than 0.05 v0 within 2 mm of the target'\n"
+         "set xlabel 't [us]'\nset ylabel 'beads'\nset y2label 'mm'\nset y2tics\nset key top left\n"
+         "plot 'impact_history.csv' every ::1 using 1:2 with lines lw 2 title 'count', \\\n"
+         "     '' every ::1 using 1:3 axes x1y2 with lines title 'height', \\\n"
+         "     '' every ::1 using 1:4 axes x1y2 with lines title 'width'\n");
+  render(dir, "rings_t",
+         "set title 'ring pressures against time (0.5 us bins, first seed)'\n"
+         "set xlabel 't [us]'\nset ylabel 'pressure [MPa]'\nset key top right\n"
+         "plot for [i=2:7] 'rings_t.csv' every ::1 using 1:i with lines title sprintf('ring %d', i - 2)\n");
+}
+
 }  // namespace awj_plots
