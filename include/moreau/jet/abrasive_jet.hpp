@@ -461,10 +461,8 @@ struct jet_result {
 /// travel (R/v0 each) after the first contact with the target. Before, the impact is a
 /// transient: the first step stops at once the whole column of beads in contact behind the
 /// front (rigid contacts carry the impulse through it in one step), and the footprint then
-/// widens from the ballistic disc to its steady width. Measured on ten seeds of an 8 mm plug at
-/// h = 0 (docs/model.md): the seed-averaged footprint has rG = 0.31 mm over the first µs,
-/// 0.39–0.42 mm over the next three, and 0.46 ± 0.03 mm from 4 µs (3.4 R/v0) on to the tail;
-/// the paper's own window at h = 0 starts at 4 µs as well.
+/// widens from the ballistic disc to its steady width, which it reaches after about 3.4 R/v0
+/// (docs/model.md §3.1; the paper's own window at h = 0 starts as late).
 struct window_rule {
   double transit_times = 6.0;         ///< moving average length in bead transits d̄/v0 (≈ 3.4 µs by default) [-]
   double formation_jet_radii = 3.5;   ///< steps before first impact + this × R/v0 are left out [-]

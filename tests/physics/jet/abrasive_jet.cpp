@@ -83,6 +83,11 @@ TEST_CASE("the jet's impulse on the target is its momentum at arrival, and falls
       CHECK(ratio > 0.99);
       CHECK(ratio < 1.0005);
       CHECK(run.flight.unconverged_steps == 0);
+      // The deposit's packing: 0.506–0.509 over seeds 1–3 (the rough top of so short a column
+      // counts in H_s; 0.528 at the reference column); a deposit with overlaps would exceed the
+      // random close packing 0.64, one with holes fall far below 0.5.
+      CHECK(run.sample.packing_fraction > 0.45);
+      CHECK(run.sample.packing_fraction < 0.64);
       // At h = 0 the front starts on the target at v0, so the first step moves it by the θ = 0.5
       // half step, ½ v0 Δt, into the plane (measured 0.0097 r at v0 Δt = 0.02 r_min, 0.0048 r at
       // 0.01 r_min); past the first step contacts are resolved as at h > 0.
