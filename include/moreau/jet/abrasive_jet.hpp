@@ -464,10 +464,10 @@ struct jet_result {
 /// widens from the ballistic disc to its steady width, which it reaches after about 3.4 R/v0
 /// (docs/model.md §3.1; the paper's own window at h = 0 starts as late).
 struct window_rule {
-  double transit_times = 6.0;         ///< moving average length in bead transits d̄/v0 (≈ 3.4 µs by default) [-]
-  double formation_jet_radii = 3.5;   ///< steps before first impact + this × R/v0 are left out [-]
-  double relative_band = 0.15;     ///< the smoothed F stays within ±15 % of one level [-]
-  double active_fraction = 0.25;   ///< F_smoothed must exceed this × its maximum [-]
+  double transit_times = 6.0;        ///< moving average length in bead transits d̄/v0 (≈ 3.4 µs by default) [-]
+  double formation_jet_radii = 3.5;  ///< steps before first impact + this × R/v0 are left out [-]
+  double relative_band = 0.15;       ///< the smoothed F stays within ±15 % of one level [-]
+  double active_fraction = 0.25;     ///< F_smoothed must exceed this × its maximum (centred average) [-]
 };
 
 [[nodiscard]] inline jet_result analyze(const jet_run& run, const window_rule& rule = {},
@@ -492,19 +492,12 @@ struct window_rule {
           forces.size() - formed);
   std::vector<double> masked(forces.begin() + std::ptrdiff_t(formed), forces.end());
   {
-    const std::size_t n = masked.size(), h_lo = (samples - 1) / 2, h_hi = samples - 1 - h_lo;
-    std::vector<double> prefix(n + 1, 0.0), smooth(n);
-    for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + masked[i];
-    double peak = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t a = i >= h_lo ? i - h_lo : 0, b = std::min(n - 1, i + h_hi);
-      smooth[i] = (prefix[b + 1] - prefix[a]) / double(b - a + 1);
-      peak = std::max(peak, smooth[i]);
-    }
+    const std::vector<double> smooth = post::centred_moving_average(masked, samples);
+    const double peak = *std::max_element(smooth.begin(), smooth.end());
     require(peak > 0, "moreau::jet::analyze",
             "no force reached the target once the footprint had formed (window_rule::formation_jet_radii); peak force",
             peak);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < masked.size(); ++i)
       if (smooth[i] < rule.active_fraction * peak) masked[i] = 0.0;
   }
   const std::span<const double> times = std::span(sensor.times()).subspan(formed);

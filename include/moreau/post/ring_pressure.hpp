@@ -178,6 +178,20 @@ struct plateau_window {
   double level = 0.0;       ///< median of the smoothed force over the window [N]
 };
 
+/// Centred moving average of x over w ≥ 1 samples, i − (w − 1)/2 .. i + w − 1 − (w − 1)/2,
+/// truncated at the ends (the mean of the samples that exist).
+[[nodiscard]] inline std::vector<double> centred_moving_average(std::span<const double> x, std::size_t w) {
+  require(w >= 1, "moreau::post::centred_moving_average", "w must be >= 1", w);
+  const std::size_t n = x.size(), h_lo = (w - 1) / 2, h_hi = w - 1 - h_lo;
+  std::vector<double> prefix(n + 1, 0.0), out(n);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i >= h_lo ? i - h_lo : 0, b = std::min(n - 1, i + h_hi);
+    out[i] = (prefix[b + 1] - prefix[a]) / static_cast<double>(b - a + 1);
+  }
+  return out;
+}
+
 /// Plateau of a force series F(t_n) (MODEL.md §5.4). Rule:
 ///   1. F_s = centred moving average of F over w samples;
 ///   2. a run of consecutive steps is flat if one level L > 0 has |F_s − L| ≤ β L on all of it,
@@ -198,15 +212,8 @@ struct plateau_window {
     if (i > 0) require(t[i] > t[i - 1], where, "t must be strictly increasing; t", t[i]);
   }
   const std::size_t n = force.size();
-  // 1. Centred moving average: samples i − h_lo .. i + h_hi, h_lo = (w − 1)/2, h_hi = w − 1 − h_lo.
-  std::vector<double> prefix(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + force[i];
-  const std::size_t h_lo = (p.moving_average_samples - 1) / 2, h_hi = p.moving_average_samples - 1 - h_lo;
-  std::vector<double> fs(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t a = i >= h_lo ? i - h_lo : 0, b = std::min(n - 1, i + h_hi);
-    fs[i] = (prefix[b + 1] - prefix[a]) / static_cast<double>(b - a + 1);
-  }
+  // 1. Centred moving average.
+  const std::vector<double> fs = centred_moving_average(force, p.moving_average_samples);
   // 2–3. Longest run with max ≤ min (1 + β)/(1 − β), min > 0.
   const double ratio = (1.0 + p.relative_band) / (1.0 - p.relative_band);
   std::deque<std::size_t> qmin, qmax;
