@@ -190,16 +190,20 @@ double ballistic_gaussian_radius(const jet::jet_parameters& p, double force) {
 // each footprint the fit of its seed-averaged rings (post::pool_profiles).
 // - Momentum: at h = 10 mm the pooled force is the momentum flux ρ S v0 v(h) within 5 % (MODEL.md
 //   §8.2 item 5) and eq. 5 within 5 %; its standard error is 1.1 % (10 seeds: 44.93 ± 0.48 N).
-// - Footprint band: 10 seeds at h = 10 mm gave rG = 0.462 ± 0.007 mm and Pmax = 67.1 ± 2.3 MPa
-//   (standard errors; seeds 11–20: see docs/model.md), so 6 seeds have standard errors of about
-//   0.009 mm and 2.9 MPa, and the bands are 4 of them around those means.
+// - Footprint band: seeds 1–10 at h = 10 mm gave rG = 0.462 ± 0.007 mm and Pmax = 67.1 ± 2.3 MPa
+//   (standard errors), seeds 11–20 0.470 ± 0.009 mm and 65.8 ± 2.6 MPa; 6 seeds have standard
+//   errors of about 0.009 mm and 2.9 MPa, and the bands are 4 of them around the first means.
 // - Fluid limit at h = 0 (MODEL.md §8.3): rG/(√2 R) and Pmax/(½ρv0²) measured 0.867 ± 0.021
-//   and 1.31 ± 0.07 (10 seeds); the bands are 4 standard errors of 6 seeds around them. The
-//   physics bound that does not rest on a measurement: the jet is nearer the perfect fluid than
-//   the ballistic disc, rG > √(rG_fluid rG_ballistic) and Pmax < √(P_fluid P_ballistic).
+//   and 1.31 ± 0.07 on seeds 1–10, 0.909 ± 0.031 and 1.22 ± 0.07 on seeds 11–20; the bands are
+//   4 standard errors of 6 seeds around the first. The physics bound that does not rest on a
+//   measurement: the jet is nearer the perfect fluid than the ballistic disc,
+//   rG > √(rG_fluid rG_ballistic) and Pmax < √(P_fluid P_ballistic).
 // - Trend (MODEL.md §8.2): rG does not shrink from h = 0 to 10 mm beyond 3 standard errors of
 //   the difference.
-// - Fit quality: the pooled correlation is at least the paper's lowest, 98.5 %.
+// - Fit quality: at h = 10 mm the pooled correlation is at least the paper's lowest, 98.5 %
+//   (99.68 % on seeds 1–10 and on 11–20); at h = 0 it spreads more (99.87 %, 98.19 %, and 99.47 %
+//   on seeds 1–6), so there the bound is 97 %, which a profile that is no Gaussian breaks (the
+//   ballistic disc fits at 94.7 %).
 // About 6 × 8 s + 6 × 2.5 s in Release; left out of the sanitizer run (CMakePresets.json).
 TEST_CASE("default AWJ scene, 6 seeds: momentum, footprint band, fluid limit at h = 0", "[jet][physics]") {
   const std::array<std::uint64_t, 6> seeds{1, 2, 3, 4, 5, 6};
@@ -239,7 +243,7 @@ TEST_CASE("default AWJ scene, 6 seeds: momentum, footprint band, fluid limit at 
   CHECK(r0.fit.peak_pressure < std::sqrt(p_fluid * p_ballistic));
   CHECK(fluid.gaussian_radius_ratio == Approx(0.867).margin(4 * 0.027));
   CHECK(fluid.peak_pressure_ratio == Approx(1.31).margin(4 * 0.09));
-  CHECK(r0.fit.correlation_percent >= 98.5);
+  CHECK(r0.fit.correlation_percent >= 97.0);
   const double difference_se = std::hypot(r0.gaussian_radius_standard_error, r10.gaussian_radius_standard_error);
   CHECK(r10.fit.gaussian_radius > r0.fit.gaussian_radius - 3 * difference_se);
 }
