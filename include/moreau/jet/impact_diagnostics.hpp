@@ -21,7 +21,6 @@
 
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
-#include <moreau/post/gaussian_fit.hpp>
 #include <moreau/report/step_report.hpp>
 #include <moreau/scene/world.hpp>
 
