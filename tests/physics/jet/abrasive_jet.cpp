@@ -125,6 +125,11 @@ TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series
     CHECK(r.profile.window_begin >= first_impact + 0.99 * formed);
     CHECK(r.profile.window_end - r.profile.window_begin > formed / 2);
     CHECK(run.flight.unconverged_steps == 0);
+    // The sample checks of the former short-column test, on the same 2.5 mm column: 189–195
+    // beads and φ = 0.506–0.527 over seeds 1–3.
+    CHECK(run.sample.beads > 150);
+    CHECK(run.sample.packing_fraction >= 0.50);
+    CHECK(run.sample.packing_fraction <= 0.64);
     balance += r.momentum_balance / 3;
   }
   CHECK(balance > 0.68);
