@@ -2,6 +2,7 @@
 # One binary per test folder (STYLE.md §5.8):
 #   unit/     Catch2, mirrors include/           → moreau_unit_tests     (ctest: unit.<case>)
 #   physics/  Catch2, analytic & convergence     → moreau_physics_tests  (ctest: physics.<case>)
+#   golden/   Catch2, state hashes vs committed   → moreau_golden_tests   (ctest: golden.<case>)
 #   io/       Catch2, FCLIB/HDF5 (moreau::hdf5)  → moreau_io_tests       (ctest: io.<case>)
 #   static/   static_assert only; the build is the test → moreau_static_tests (ctest: static.compile)
 #   fail/     must-not-compile, message pinned by regex  (ctest: fail.<name>, see fail/CMakeLists.txt)
@@ -52,6 +53,9 @@ endfunction()
 
 moreau_add_catch_binary(unit moreau_unit_tests "unit." 1)
 moreau_add_catch_binary(physics moreau_physics_tests "physics." 10)
+# golden/: bit-identity guard (state hashes against committed values), Release builds only: the
+# sanitize preset neither builds nor runs it (its tests are unit.* and physics.*).
+moreau_add_catch_binary(golden moreau_golden_tests "golden." 60)
 # The longest physics tests get a COST of their own (measured seconds): read by ctest after the
 # discovered tests above, since the discovery writes their names only at build time.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)
