@@ -22,3 +22,10 @@ foreach(main ${moreau_example_mains})
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+
+# The composed jet of the README builds and runs on a short column (tests/physics/jet/composed_jet.cpp
+# checks its physics); the result line is its output.
+if(MOREAU_BUILD_TESTS AND TARGET custom_jet)
+  add_test(NAME example.custom_jet COMMAND custom_jet --column 1.5 --h 3)
+  set_tests_properties(example.custom_jet PROPERTIES PASS_REGULAR_EXPRESSION "force_n=[0-9.]+ .*momentum_balance=")
+endif()

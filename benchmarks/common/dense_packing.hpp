@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // A dense settled packing for kernel benchmarks: N polydisperse spheres (radii uniform in
-// [0.8, 1.2] r) placed by the geometric deposit (jet/deposit.hpp: each at its lowest stable
+// [0.8, 1.2] r) placed by the geometric deposit (particles/generation/deposit.hpp: each at its lowest stable
 // position) in a cylinder on a floor, under gravity. The bed is either as tall as wide (its
 // depth grows as N^(1/3)) or a layer of fixed depth whose width grows with N: Gauss–Seidel
 // needs more sweeps on a deeper bed (the load of each layer travels down about one contact
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <vector>
 
-#include <moreau/jet/deposit.hpp>
+#include <moreau/particles/generation/deposit.hpp>
 #include <moreau/moreau.hpp>
 
 namespace moreau::bench {
@@ -42,7 +42,7 @@ std::size_t fill_deposit(World& w, std::size_t count, double r, bed_shape shape 
                         ? std::cbrt(volume / (0.6 * 2 * math::pi<double>))
                         : std::sqrt(volume / (0.6 * math::pi<double> * layer_depth_diameters * 2 * r))) +
                    2 * r;
-  const auto deposit = jet::deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = seed});
+  const auto deposit = generation::deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = seed});
   w.add(boundaries::plane<double>{}, m);
   w.add(boundaries::cylinder<double>{.axis = {0, 0, 1}, .radius = R, .length = 4 * R + 10 * r}, m);
   std::size_t placed = 0;

@@ -160,14 +160,8 @@ point_result run_point(jet_parameters p, int seeds, bool diagnostics, Progress&&
   return out;
 }
 
-// The point's footprint beside the perfect-fluid limit (MODEL.md §8.3), at the speed mass
-// conservation gives at the target, v0 exp(−h/λ̄).
 moreau::jet::fluid_limit_ratios fluid_ratios(const point_result& r) {
-  const auto& run = r.runs.front();
-  const auto& f = r.ensemble.pooled.fit;
-  const double v = run.exit_velocity * std::exp(-run.parameters.standoff / run.sample.mean_drag_length);
-  return moreau::jet::fluid_limit(f.gaussian_radius, f.peak_pressure, run.parameters.canon_diameter / 2,
-                                  r.ensemble.runs.front().mixture_density, v);
+  return moreau::jet::point_fluid_ratios(r.runs, r.ensemble);
 }
 
 // Mean over the seeds of one impact figure.
@@ -178,31 +172,13 @@ template <class Field> double impact_mean(const point_result& r, Field field) {
 }
 
 double force_share_outside(const point_result& r) {
-  double sum = 0;
-  for (std::size_t k = 0; k < r.runs.size(); ++k) {
-    const auto& w = r.ensemble.runs[k].profile;
-    sum += r.runs[k].sensor->force_share_outside(w.window_begin, w.window_end);
-  }
-  return sum / double(r.runs.size());
+  return moreau::jet::point_force_share_outside(r.runs, r.ensemble);
 }
 
 // One line of figures of a point: the pooled footprint of its seeds (fit of the seed-averaged
 // ring profile), standard errors, and the fluid-limit ratios.
 void print_result_line(const point_result& r) {
-  const auto& e = r.ensemble;
-  const auto& pooled = e.pooled;
-  const auto& first = e.runs.front();
-  const auto fluid = fluid_ratios(r);
-  std::printf("h_mm=%.2f cv_percent=%.2f force_n=%.3f force_se_n=%.3f rg_mm=%.4f rg_se_mm=%.4f pmax_mpa=%.2f "
-              "pmax_se_mpa=%.2f correlation_percent=%.2f rg_fluid_ratio=%.3f pmax_fluid_ratio=%.3f "
-              "force_outside_2R=%.3f force_eq5_n=%.3f force_mass_conservation_n=%.3f momentum_balance=%.3f "
-              "seeds=%zu wall_s=%.1f\n",
-              r.h_mm, r.cv_percent, pooled.profile.mean_force, pooled.force_standard_error,
-              pooled.fit.gaussian_radius * 1e3, pooled.gaussian_radius_standard_error * 1e3,
-              pooled.fit.peak_pressure * 1e-6, pooled.peak_pressure_standard_error * 1e-6,
-              pooled.fit.correlation_percent, fluid.gaussian_radius_ratio, fluid.peak_pressure_ratio,
-              force_share_outside(r), first.force_eq5, first.force_mass_conservation,
-              pooled.profile.mean_force / first.force_mass_conservation, e.runs.size(), r.wall_s);
+  std::printf("%s\n", moreau::jet::result_line(r.runs, r.ensemble, r.wall_s).c_str());
   if (!r.impact.empty())
     std::printf("impact: stagnant zone %.1f beads, height %.3f mm, width %.3f mm; deceleration length on the axis "
                 "%.3f mm; jet radius in flight %.3f mm (first bin) -> %.3f mm (last bin)\n",

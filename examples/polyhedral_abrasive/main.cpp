@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The reference jet of MODEL.md §7 with angular garnet: every abrasive bead is a random
 // garnet-like convex polyhedron of the bead's volume-equivalent diameter, the water beads stay
-// spheres (jet/polyhedral_jet.hpp; the paper's stated next step). It prints the result line of
+// spheres (run_jet<polyhedral_jet_config>; the paper's stated next step). It prints the result line of
 // awj_jet (same keys, after shape=…) so the two compare one to one; `--compare` runs the sphere
 // jet on the same parameters and seed too. Defaults: h = 10 mm, Cv = 5 % (the paper's densest
 // point), 20-vertex grains with axes 1 : 0.8 : 0.6.
@@ -58,7 +58,6 @@ int main(int argc, char** argv) {
   moreau::jet::jet_parameters p;
   p.standoff = 10e-3;
   p.abrasive_volume_ratio = 0.05;
-  moreau::jet::grain_shape grains;
   bool compare = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
@@ -75,7 +74,7 @@ int main(int argc, char** argv) {
     if (a == "--h") p.standoff = value() * 1e-3;
     else if (a == "--cv") p.abrasive_volume_ratio = value() / 100;
     else if (a == "--seed") p.seed = static_cast<std::uint64_t>(value());
-    else if (a == "--vertices") grains.vertex_count = static_cast<int>(value());
+    else if (a == "--vertices") p.grains.vertex_count = static_cast<int>(value());
     else if (a == "--compare") compare = true;
     else if (a == "--help") usage(0);
     else {
@@ -85,7 +84,7 @@ int main(int argc, char** argv) {
   }
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto run = moreau::jet::run_polyhedral_jet(p, grains);
+    const auto run = moreau::jet::run_jet<moreau::jet::polyhedral_jet_config>(p);
     const auto result = moreau::jet::analyze(run);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     print_result_line("polyhedra", run, result, wall);

@@ -15,8 +15,7 @@
 
 #include <moreau/io/state_hash.hpp>
 #include <moreau/jet/abrasive_jet.hpp>
-#include <moreau/jet/deposit.hpp>
-#include <moreau/jet/polyhedral_jet.hpp>
+#include <moreau/particles/generation/deposit.hpp>
 #include <moreau/moreau.hpp>
 
 namespace {
@@ -43,7 +42,7 @@ template <class World> std::uint64_t run_bed(World& w, std::size_t count, int st
   std::vector<double> radii(count);
   for (double& x : radii) x = r * (0.8 + 0.4 * rng.uniform());
   const double R = std::sqrt(double(count) / (0.6 * 16)) * 1.1 * r + 2 * r;  // a layer about 8 diameters deep
-  const auto deposit = jet::deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = 7});
+  const auto deposit = generation::deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = 7});
   w.add(boundaries::plane<double>{}, m);
   w.add(boundaries::cylinder<double>{.axis = {0, 0, 1}, .radius = R, .length = 100 * r}, m);
   for (std::size_t i = 0; i < count; ++i)

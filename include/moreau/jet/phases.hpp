@@ -16,7 +16,7 @@
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
 #include <moreau/core/random.hpp>
-#include <moreau/jet/granulometry.hpp>
+#include <moreau/particles/generation/size_distributions.hpp>
 
 namespace moreau::jet {
 
@@ -80,8 +80,8 @@ struct phase_assignment {
     std::vector<double> all(radii.begin(), radii.end()), abrasive;
     for (std::size_t i = 0; i < radii.size(); ++i)
       if (out.is_abrasive[i]) abrasive.push_back(radii[i]);
-    out.ks_distance = ks_distance(abrasive, all);
-    out.ks_critical = ks_critical_value(abrasive.size(), all.size(), p.ks_alpha);
+    out.ks_distance = generation::ks_distance(abrasive, all);
+    out.ks_critical = generation::ks_critical_value(abrasive.size(), all.size(), p.ks_alpha);
   }
   return out;
 }

@@ -17,7 +17,7 @@ using namespace moreau;
 // Eq. M: with the corrected water-bead density the sample's mean density is exactly
 // Cv ρ_ab + (1 − Cv) ρ_w, and the abrasive subset keeps the parent granulometry (KS test).
 TEST_CASE("phase assignment: mixture density exact, abrasive granulometry = parent", "[jet][phases]") {
-  const auto d = jet::sample_diameters(jet::uniform_by_number{0.12e-3, 0.24e-3}, 4000, 5);
+  const auto d = generation::sample_diameters(generation::uniform_by_number{0.12e-3, 0.24e-3}, 4000, 5);
   std::vector<double> radii;
   double bead_volume = 0;
   for (const double x : d) {

@@ -16,7 +16,7 @@ TEST_CASE("polyhedral jet: grains in the sample, target impulse = sample momentu
   p.bead_count = 30;
   p.abrasive_volume_ratio = 0.2;
   p.standoff = 3e-3;
-  const auto run = jet::run_polyhedral_jet(p);
+  const auto run = jet::run_jet<jet::polyhedral_jet_config>(p);
   const auto& s = run.sample;
   REQUIRE(s.beads + s.dropped == 30);
   REQUIRE(s.beads >= 27);

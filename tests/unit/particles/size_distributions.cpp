@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Bead-diameter distributions, KS statistic and histograms of <moreau/jet/granulometry.hpp>.
-#include <moreau/jet/granulometry.hpp>
+// Bead-diameter distributions, KS statistic and histograms of <moreau/particles/generation/size_distributions.hpp>.
+#include <moreau/particles/generation/size_distributions.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -13,7 +13,7 @@
 
 namespace {
 
-using namespace moreau::jet;
+using namespace moreau::generation;
 
 // The diameter range [a, b] of the reference scene (MODEL.md §7), called a and b in the comments
 // below; named so that no other test file's locals a, b shadow them in a unity batch [m].
@@ -52,7 +52,7 @@ double mass_fraction_below(const std::vector<double>& v, double x) {
 
 }  // namespace
 
-TEST_CASE("uniform_by_number has mean (a+b)/2 and linear quantiles", "[jet][granulometry]") {
+TEST_CASE("uniform_by_number has mean (a+b)/2 and linear quantiles", "[generation][granulometry]") {
   // Uniform by number on [a, b]: mean (a+b)/2, q-quantile a + q(b−a), all samples in [a, b].
   const auto d = sample_diameters(uniform_by_number{d_min, d_max}, 20000, 7);
   REQUIRE(mean(d) == Approx((d_min + d_max) / 2).epsilon(0.005));
@@ -63,7 +63,7 @@ TEST_CASE("uniform_by_number has mean (a+b)/2 and linear quantiles", "[jet][gran
   REQUIRE(one_sample_ks(d, uniform_by_number{d_min, d_max}) < 1.63 / std::sqrt(20000.0));  // α = 1 %
 }
 
-TEST_CASE("uniform_by_volume has number density ∝ d^-3 and uniform mass", "[jet][granulometry]") {
+TEST_CASE("uniform_by_volume has number density ∝ d^-3 and uniform mass", "[generation][granulometry]") {
   // n(d) ∝ d⁻³ on [a, b]: mean ∫d·d⁻³/∫d⁻³ = 2ab/(a+b) (= 0.16 mm here); by mass, half the
   // volume lies below the midpoint because the mass density is uniform.
   const uniform_by_volume dist{d_min, d_max};
@@ -79,7 +79,7 @@ TEST_CASE("uniform_by_volume has number density ∝ d^-3 and uniform mass", "[je
   REQUIRE(one_sample_ks(d, dist) < 1.63 / std::sqrt(40000.0));
 }
 
-TEST_CASE("log_normal: median, log-moments and truncation", "[jet][granulometry]") {
+TEST_CASE("log_normal: median, log-moments and truncation", "[generation][granulometry]") {
   // Untruncated: ln d has mean ln(median) and standard deviation ln(geometric_sd).
   const log_normal free{0.18e-3, 1.3};
   const auto d = sample_diameters(free, 40000, 3);
@@ -107,18 +107,18 @@ TEST_CASE("log_normal: median, log-moments and truncation", "[jet][granulometry]
   // Truncation really removes the tails: the untruncated law puts 2·(1 − Φ(z)) ≈ 12.2 %
   // outside the cut (z = ln 1.5/ln 1.3 = 1.545).
   const double outside = 1.0 - (free.number_cdf(0.27e-3) - free.number_cdf(0.12e-3));
-  REQUIRE(outside == Approx(2 * (1 - moreau::jet::detail::normal_cdf(std::log(1.5) / std::log(1.3)))).epsilon(1e-9));
+  REQUIRE(outside == Approx(2 * (1 - moreau::generation::detail::normal_cdf(std::log(1.5) / std::log(1.3)))).epsilon(1e-9));
   REQUIRE(outside == Approx(0.1222).margin(0.001));
 }
 
-TEST_CASE("normal_quantile inverts normal_cdf to ~1e-14", "[jet][granulometry]") {
+TEST_CASE("normal_quantile inverts normal_cdf to ~1e-14", "[generation][granulometry]") {
   // Φ⁻¹(Φ(z)) = z over the body and the tails (Acklam + one Halley step).
   for (double z : {-6.0, -3.0, -1.5, -0.3, 0.0, 0.7, 2.0, 4.5, 6.0})
-    REQUIRE(moreau::jet::detail::normal_quantile(moreau::jet::detail::normal_cdf(z)) == Approx(z).margin(1e-9));
-  REQUIRE(moreau::jet::detail::normal_quantile(0.975) == Approx(1.959963984540054).epsilon(1e-13));
+    REQUIRE(moreau::generation::detail::normal_quantile(moreau::generation::detail::normal_cdf(z)) == Approx(z).margin(1e-9));
+  REQUIRE(moreau::generation::detail::normal_quantile(0.975) == Approx(1.959963984540054).epsilon(1e-13));
 }
 
-TEST_CASE("sieve_table: beads sampled by number reproduce the mass-passing table", "[jet][granulometry]") {
+TEST_CASE("sieve_table: beads sampled by number reproduce the mass-passing table", "[generation][granulometry]") {
   // A garnet #80-like sieve curve by mass; Σd³ of the number sample below each sieve must give
   // the tabulated passing fraction.
   const sieve_table sieve{{0.10e-3, 0.15e-3, 0.18e-3, 0.25e-3, 0.30e-3}, {0.0, 0.20, 0.50, 0.90, 1.0}};
@@ -143,7 +143,7 @@ TEST_CASE("sieve_table: beads sampled by number reproduce the mass-passing table
   REQUIRE(std::none_of(dg.begin(), dg.end(), [](double x) { return x > 0.2e-3 && x < 0.3e-3; }));
 }
 
-TEST_CASE("ks_distance matches hand-computed values and separates laws", "[jet][granulometry]") {
+TEST_CASE("ks_distance matches hand-computed values and separates laws", "[generation][granulometry]") {
   // D = sup|F_a − F_b|: {1,2,3} vs {1.5,2.5,3.5,4.5} peaks at x = 3 with 1 − 1/2; with ties
   // {1,1,2} vs {1,2,2} it is 2/3 − 1/3 at x = 1.
   REQUIRE(ks_distance({1, 2, 3}, {1.5, 2.5, 3.5, 4.5}) == Approx(0.5));
@@ -171,14 +171,14 @@ TEST_CASE("ks_distance matches hand-computed values and separates laws", "[jet][
   REQUIRE(ks_distance(x1, y) == Approx(analytic).margin(3 * crit / 1.358));
 }
 
-TEST_CASE("sample_diameters is reproducible from its seed", "[jet][granulometry]") {
+TEST_CASE("sample_diameters is reproducible from its seed", "[generation][granulometry]") {
   // The same seed gives the same beads bit for bit; another seed gives other beads.
   const log_normal dist{0.18e-3, 1.25, 0.1e-3, 0.3e-3};
   REQUIRE(sample_diameters(dist, 500, 42) == sample_diameters(dist, 500, 42));
   REQUIRE(sample_diameters(dist, 500, 42) != sample_diameters(dist, 500, 43));
 }
 
-TEST_CASE("make_histogram counts, normalises and reports out-of-range values", "[jet][granulometry]") {
+TEST_CASE("make_histogram counts, normalises and reports out-of-range values", "[generation][granulometry]") {
   // Bins [0,1), [1,2), [2,3]; the last edge is closed, out-of-range values are counted apart.
   const std::vector<double> v{0.0, 0.5, 1.0, 1.5, 1.99, 3.0, -0.1, 3.1, std::nan("")};
   const histogram h = make_histogram(v, 0.0, 3.0, 3);
@@ -196,7 +196,7 @@ TEST_CASE("make_histogram counts, normalises and reports out-of-range values", "
     REQUIRE(x * (d_max - d_min) == Approx(1.0).margin(0.06));
 }
 
-TEST_CASE("granulometry rejects bad input, naming the value", "[jet][granulometry]") {
+TEST_CASE("granulometry rejects bad input, naming the value", "[generation][granulometry]") {
   // Each malformed distribution throws moreau::error from validate() (also via sample_diameters).
   REQUIRE_THROWS_AS((uniform_by_number{0.2e-3, 0.1e-3}.validate()), moreau::error);
   REQUIRE_THROWS_AS((uniform_by_number{-1.0, 0.1e-3}.validate()), moreau::error);

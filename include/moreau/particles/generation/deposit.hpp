@@ -63,7 +63,7 @@
 #include <moreau/core/math.hpp>
 #include <moreau/core/random.hpp>
 
-namespace moreau::jet {
+namespace moreau::generation {
 
 /// The container and the knobs of deposit_in_cylinder.
 struct deposit_parameters {
@@ -74,7 +74,7 @@ struct deposit_parameters {
   bool enable_exact_search = false;                            ///< true: with unequal radii, rebuild every live sphere's vertices for each new radius, so the lowest vertex is exact (up to the retirement rule); cost grows with the live spheres: for samples of a few thousand beads. Equal radii are exact either way [-]
 
   void validate() const {
-    constexpr const char* where = "moreau::jet::deposit_in_cylinder";
+    constexpr const char* where = "moreau::generation::deposit_in_cylinder";
     require_positive(cylinder_radius, where, "cylinder_radius");
     require(max_height > 0.0 && !std::isnan(max_height), where, "max_height must be > 0 (inf for no lid)", max_height);
     require(overlap_tolerance > 0.0 && overlap_tolerance <= 1e-3, where, "overlap_tolerance must lie in (0, 1e-3]",
@@ -737,11 +737,11 @@ class cylinder_deposit {
 /// (MODEL.md §2.1). The first sphere goes to a random floor position (seeded). Spheres that fit
 /// nowhere are listed in `dropped`. Roughly O(N log N) for a deposit that grows layer by layer.
 [[nodiscard]] inline deposit_result deposit_in_cylinder(std::span<const double> radii, const deposit_parameters& p) {
-  constexpr const char* where = "moreau::jet::deposit_in_cylinder";
+  constexpr const char* where = "moreau::generation::deposit_in_cylinder";
   p.validate();
   require(radii.size() < (std::size_t(1) << 32), where, "at most 2^32 − 1 spheres; sphere count", radii.size());
   for (std::size_t i = 0; i < radii.size(); ++i) require_positive(radii[i], where, "radii[" + std::to_string(i) + "]");
   return detail::cylinder_deposit(radii, p).run();
 }
 
-}  // namespace moreau::jet
+}  // namespace moreau::generation

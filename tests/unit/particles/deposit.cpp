@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Geometric deposit of <moreau/jet/deposit.hpp> (MODEL.md §2.1): no overlaps, three supports,
+// Geometric deposit of <moreau/particles/generation/deposit.hpp> (MODEL.md §2.1): no overlaps, three supports,
 // packing fraction, reproducibility, dropped spheres, bad input.
 //
 // Timing, measured once with a standalone program (g++ 12 -O2, one core of a shared 2-core
@@ -7,8 +7,8 @@
 //   canon R = 0.38 mm, uniform d: 11.4 s (column 1.36 m, φ = 0.550); equal d: 6.2 s (φ = 0.524)
 //   R = 2 mm,          uniform d: 37.8 s (bed 43.7 mm, φ = 0.619); equal d: 9.1 s (φ = 0.588)
 //   enable_exact_search, uniform d, 3000 beads: canon 5.2 s, R = 2 mm 29.8 s; 300 beads: 0.4 s.
-#include <moreau/jet/deposit.hpp>
-#include <moreau/jet/granulometry.hpp>
+#include <moreau/particles/generation/deposit.hpp>
+#include <moreau/particles/generation/size_distributions.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -21,7 +21,7 @@
 namespace {
 
 using moreau::vec3;
-using namespace moreau::jet;
+using namespace moreau::generation;
 
 std::vector<double> radii_from_diameters(const std::vector<double>& d) {
   std::vector<double> r(d.size());
@@ -158,7 +158,7 @@ double core_packing_fraction(const std::vector<double>& r, const deposit_result&
 
 }  // namespace
 
-TEST_CASE("deposit: the second sphere rests on floor, wall and the first", "[jet][deposit]") {
+TEST_CASE("deposit: the second sphere rests on floor, wall and the first", "[generation][deposit]") {
   // With one sphere on the floor the only 3-support vertex is floor + wall + sphere 1:
   // z = r, ρ = R − r, |c2 − c1| = 2r.
   const double r = 0.1e-3, R = 0.5e-3;
@@ -182,7 +182,7 @@ TEST_CASE("deposit: the second sphere rests on floor, wall and the first", "[jet
   REQUIRE(res.packing_fraction == Approx(2 * (4.0 / 3.0) * r * r * r / (R * R * 2 * r)).epsilon(1e-12));
 }
 
-TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute force)", "[jet][deposit]") {
+TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute force)", "[generation][deposit]") {
   // Against an independent O(N³) enumeration of every floor/wall/sphere triplet (dense angle
   // sampling for sphere–sphere–wall): with equal radii the chosen centre is the lowest valid
   // vertex exactly; with unequal radii the heap's radius heuristic may pick a slightly higher one.
@@ -247,7 +247,7 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
   }
 }
 
-TEST_CASE("deposit: no overlaps and three supports per sphere, polydisperse, canon and wide", "[jet][deposit]") {
+TEST_CASE("deposit: no overlaps and three supports per sphere, polydisperse, canon and wide", "[generation][deposit]") {
   // Brute-force check of every pair: no overlap beyond 1e-9 relative, nothing through floor or
   // wall; every sphere touches ≥ 3 earlier supports, except the few dropped at a random floor
   // spot while no 3-support vertex existed (the first, and early ones in a wide cylinder), which
@@ -276,7 +276,7 @@ TEST_CASE("deposit: no overlaps and three supports per sphere, polydisperse, can
   }
 }
 
-TEST_CASE("deposit: packing fraction of a monodisperse deposit in a wide cylinder", "[jet][deposit]") {
+TEST_CASE("deposit: packing fraction of a monodisperse deposit in a wide cylinder", "[generation][deposit]") {
   // Sequential lowest-vertex deposits are loose random packings: LMGC90-type deposits give
   // φ ≈ 0.55–0.58 in the bulk (MODEL.md §2.1). Measured here, 3000 beads of d = 0.18 mm in
   // R = 2 mm: φ = 0.547 over the whole bed (wall layer and rough top included) and 0.612 in the
@@ -298,7 +298,7 @@ TEST_CASE("deposit: packing fraction of a monodisperse deposit in a wide cylinde
           Approx(3000 * 4.0 / 3.0 * r * r * r / (R * R * res.bed_height)).epsilon(1e-12));
 }
 
-TEST_CASE("deposit: reproducible from the seed", "[jet][deposit]") {
+TEST_CASE("deposit: reproducible from the seed", "[generation][deposit]") {
   // Same radii and seed give the same centres bit for bit; another seed moves the first sphere
   // and hence the whole deposit.
   const auto radii = radii_from_diameters(sample_diameters(uniform_by_number{0.12e-3, 0.24e-3}, 500, 4));
@@ -313,7 +313,7 @@ TEST_CASE("deposit: reproducible from the seed", "[jet][deposit]") {
   REQUIRE(a.centres != c.centres);
 }
 
-TEST_CASE("deposit: spheres that fit nowhere are reported, never lost", "[jet][deposit]") {
+TEST_CASE("deposit: spheres that fit nowhere are reported, never lost", "[generation][deposit]") {
   // A lid at 1 mm fills up: the spheres beyond capacity are listed in `dropped` with NaN
   // centres, every placed one stays below the lid; a sphere wider than the tube is dropped at once.
   const double R = 0.38e-3;
@@ -340,7 +340,7 @@ TEST_CASE("deposit: spheres that fit nowhere are reported, never lost", "[jet][d
   REQUIRE(worst_overlap(radii, res, R) < 1e-9);
 }
 
-TEST_CASE("deposit: bad input throws moreau::error naming the value", "[jet][deposit]") {
+TEST_CASE("deposit: bad input throws moreau::error naming the value", "[generation][deposit]") {
   // Radii must be finite and > 0, the cylinder radius > 0, the lid > 0, the tolerance in (0, 1e-3].
   deposit_parameters p;
   p.cylinder_radius = 1e-3;

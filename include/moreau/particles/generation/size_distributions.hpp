@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Granulometry of the AWJ sample (MODEL.md §0.1 step 1): distributions of bead DIAMETERS d [m]
+// Size distributions of a granular sample (the AWJ granulometry, MODEL.md §0.1 step 1): distributions of bead DIAMETERS d [m]
 // sampled BY NUMBER (one draw = one bead), by inverse transform of the number CDF F(d) driven by
 // split_mix64 only, so a seed gives the same beads everywhere. Distributions given by mass (the
 // way sieves report them) are converted exactly: number density n(d) ∝ m(d)/d³. Also the
@@ -19,7 +19,7 @@
 #include <moreau/core/error.hpp>
 #include <moreau/core/random.hpp>
 
-namespace moreau::jet {
+namespace moreau::generation {
 
 /// A distribution of bead diameters that can be sampled by number.
 ///
@@ -102,7 +102,7 @@ struct uniform_by_number {
   double d_min = 0.12e-3;  ///< smallest diameter, > 0 [m]
   double d_max = 0.24e-3;  ///< largest diameter, > d_min [m]
 
-  void validate() const { detail::require_diameter_range(d_min, d_max, "moreau::jet::uniform_by_number", false); }
+  void validate() const { detail::require_diameter_range(d_min, d_max, "moreau::generation::uniform_by_number", false); }
   [[nodiscard]] double sample(split_mix64& rng) const noexcept { return d_min + (d_max - d_min) * rng.uniform(); }
   [[nodiscard]] double number_cdf(double d) const noexcept {
     return std::clamp((d - d_min) / (d_max - d_min), 0.0, 1.0);
@@ -116,7 +116,7 @@ struct uniform_by_volume {
   double d_min = 0.12e-3;  ///< smallest diameter, > 0 [m]
   double d_max = 0.24e-3;  ///< largest diameter, > d_min [m]
 
-  void validate() const { detail::require_diameter_range(d_min, d_max, "moreau::jet::uniform_by_volume", false); }
+  void validate() const { detail::require_diameter_range(d_min, d_max, "moreau::generation::uniform_by_volume", false); }
   [[nodiscard]] double sample(split_mix64& rng) const noexcept {
     return detail::inverse_cube_quantile(d_min, d_max, rng.uniform());
   }
@@ -137,7 +137,7 @@ struct log_normal {
   double d_max = std::numeric_limits<double>::infinity();   ///< upper cut, > d_min (inf: none) [m]
 
   void validate() const {
-    constexpr const char* where = "moreau::jet::log_normal";
+    constexpr const char* where = "moreau::generation::log_normal";
     require_positive(median, where, "median");
     require(std::isfinite(geometric_sd) && geometric_sd > 1.0, where, "geometric_sd must be finite and > 1",
             geometric_sd);
@@ -182,7 +182,7 @@ struct sieve_table {
   std::vector<double> cumulative_passing_fraction;  ///< mass fraction finer than each size, non-decreasing, 0 first, 1 last [-]
 
   void validate() const {
-    constexpr const char* where = "moreau::jet::sieve_table";
+    constexpr const char* where = "moreau::generation::sieve_table";
     require(sizes.size() >= 2, where, "needs at least 2 sizes; size count", sizes.size());
     require(cumulative_passing_fraction.size() == sizes.size(), where,
             "cumulative_passing_fraction must have one entry per size; entry count", cumulative_passing_fraction.size());
@@ -279,7 +279,7 @@ template <DiameterDistribution D>
 /// Two-sample Kolmogorov–Smirnov statistic D = sup_x |F_a(x) − F_b(x)| of the empirical CDFs
 /// (ties handled: both CDFs step past a repeated value before comparing). O((n+m) log(n+m)).
 [[nodiscard]] inline double ks_distance(std::vector<double> a, std::vector<double> b) {
-  constexpr const char* where = "moreau::jet::ks_distance";
+  constexpr const char* where = "moreau::generation::ks_distance";
   require(!a.empty(), where, "first sample must not be empty; size", a.size());
   require(!b.empty(), where, "second sample must not be empty; size", b.size());
   for (double x : a) require(!std::isnan(x), where, "samples must not hold NaN", x);
@@ -302,7 +302,7 @@ template <DiameterDistribution D>
 /// D_crit = c(α) sqrt((n + m)/(n m)), c(α) = sqrt(−ln(α/2)/2) (c(0.05) = 1.358). Reject "same
 /// law" when ks_distance > D_crit. Fine for n, m ≳ 50.
 [[nodiscard]] inline double ks_critical_value(std::size_t n, std::size_t m, double alpha) {
-  constexpr const char* where = "moreau::jet::ks_critical_value";
+  constexpr const char* where = "moreau::generation::ks_critical_value";
   require(n > 0, where, "first sample size n must be > 0", n);
   require(m > 0, where, "second sample size m must be > 0", m);
   require(alpha > 0.0 && alpha < 1.0, where, "alpha must lie in (0, 1)", alpha);
@@ -338,7 +338,7 @@ struct histogram {
 /// Histogram of `values` on bin_count equal bins spanning [lo, hi].
 [[nodiscard]] inline histogram make_histogram(std::span<const double> values, double lo, double hi,
                                               std::size_t bin_count) {
-  constexpr const char* where = "moreau::jet::make_histogram";
+  constexpr const char* where = "moreau::generation::make_histogram";
   require(std::isfinite(lo), where, "lo must be finite", lo);
   require(std::isfinite(hi) && hi > lo, where, "hi must be finite and > lo", hi);
   require(bin_count > 0, where, "bin_count must be > 0", bin_count);
@@ -366,4 +366,4 @@ struct histogram {
   return h;
 }
 
-}  // namespace moreau::jet
+}  // namespace moreau::generation

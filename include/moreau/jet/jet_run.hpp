@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: MIT
+// The numbers of one AWJ run (MODEL.md §7) and the record a run leaves: the sample it prepared,
+// its launch and the target sensor's data. Any world Config runs with them (abrasive_jet.hpp).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include <moreau/core/error.hpp>
+#include <moreau/jet/phases.hpp>
+#include <moreau/jet/target_sensor.hpp>
+#include <moreau/post/ring_pressure.hpp>
+#include <moreau/report/run_report.hpp>
+
+namespace moreau::jet {
+
+/// The garnet grains of a Config with polyhedra: hulls of random points on an ellipsoid
+/// (shapes::random_grain) of each abrasive bead's volume-equivalent diameter.
+struct grain_shape {
+  int vertex_count = 20;        ///< points drawn per grain, ≥ 4; more = rounder [-]
+  double aspect_middle = 0.8;   ///< middle / long semi-axis, in (0, 1] [-]
+  double aspect_short = 0.6;    ///< short / long semi-axis, in (0, 1] [-]
+};
+
+/// Every number of one AWJ run, SI units, defaults of the reference scene (MODEL.md §7).
+struct jet_parameters {
+  // Canon and sample
+  double canon_diameter = 0.76e-3;       ///< D = 2R_c, inner diameter of the focusing tube [m]
+  double bead_diameter_min = 0.12e-3;    ///< granulometry: uniform by number on [min, max] [m]
+  double bead_diameter_max = 0.24e-3;    ///< largest bead < D/3 to avoid clogging [m]
+  double column_height = 4e-3;           ///< intended settled column height; sets the bead count with φ = 0.6 [m]
+  std::size_t bead_count = 0;            ///< beads to deposit; 0 = from column_height [-]
+  // Phases
+  double abrasive_volume_ratio = 0.0;    ///< Cv [-]
+  double abrasive_density = 4100.0;      ///< ρ_ab, garnet [kg/m³]
+  double water_density = 1000.0;         ///< ρ_w [kg/m³]
+  // Launch
+  double pressure = 53e6;                ///< water static pressure p [Pa]
+  double velocity_coefficient = 0.98;    ///< C_vel [-]
+  double exit_velocity = 0.0;            ///< v0 [m/s]; 0 = C_vel sqrt(2p/ρ_w)
+  // Air
+  double air_density = 1.204;            ///< ρ_air [kg/m³]
+  double drag_coefficient = 0.44;        ///< C_d [-]
+  // Target and contacts
+  double standoff = 10e-3;               ///< h, exit plane to target [m]
+  double abrasive_friction = 0.4;        ///< μ abrasive–abrasive and abrasive–wall [-]
+  double water_friction = 0.05;          ///< μ of any pair with a water bead ("equivalent fluid") [-]
+  std::optional<double> target_friction;  ///< μ bead–target; unset: the pair rule above (μ_w for water beads, μ for abrasive) [-]
+  bool canon_in_flight = false;          ///< the canon stays a wall during the flight; false: withdrawn at launch (docs/model.md) [-]
+  // Numerics
+  double theta = 0.5;                    ///< Moreau–Jean θ [-]
+  double time_step = 0.0;                ///< Δt [s]; 0 = v0 Δt = displacement_fraction · r_min
+  double displacement_fraction = 0.02;   ///< v0 Δt / r_min when time_step = 0 [-]
+  double tolerance = 1.666e-4;           ///< NLGS QM/16 tolerance [-]
+  int sweeps_per_check = 10;             ///< NLGS sweeps per check (10: see benchmarks/README.md, "check schedule") [-]
+  int max_checks = 1000;                 ///< NLGS check cap: at most 10 000 sweeps per step [-]
+  // Settling on the temporary floor
+  double settle_time_step = 2e-5;        ///< [s]
+  int settle_max_steps = 4000;           ///< cap [-]
+  double settle_energy_ratio = 1e-6;     ///< stop when KE < ratio · Σ m g H_s [-]
+  // Sinks and end of run
+  double sink_radius = 3e-3;             ///< beads beyond this distance from the axis are removed [m]
+  double stop_speed_fraction = 0.02;     ///< a bead slower than this × v0 near the target is "stopped" [-]
+  double stop_time = 1e-6;               ///< stopped beads are removed after this long [s]
+  double end_time = 0.0;                 ///< flight time simulated [s]; 0 = (h + 2.5 H_s)/v0
+  // Abrasive shape (a Config whose shape set holds polyhedra only)
+  grain_shape grains{};                  ///< the garnet grains' hulls (shapes::random_grain)
+  // Post-processing
+  post::ring_grid rings{};               ///< Δr = 0.1 mm out to 2 mm
+  std::uint64_t seed = 1;                ///< every random choice of the run flows from it [-]
+
+  [[nodiscard]] double launch_velocity() const {
+    return exit_velocity > 0 ? exit_velocity : velocity_coefficient * std::sqrt(2 * pressure / water_density);
+  }
+
+  void validate() const {
+    constexpr const char* where = "moreau::jet::jet_parameters";
+    require_positive(canon_diameter, where, "canon_diameter");
+    require_positive(bead_diameter_min, where, "bead_diameter_min");
+    require(bead_diameter_max > bead_diameter_min, where, "bead_diameter_max must be > bead_diameter_min",
+            bead_diameter_max);
+    require(bead_diameter_max < canon_diameter, where, "bead_diameter_max must be < canon_diameter",
+            bead_diameter_max);
+    require(bead_count > 0 || (std::isfinite(column_height) && column_height > 0), where,
+            "column_height must be finite and > 0 when bead_count = 0", column_height);
+    require_positive(abrasive_density, where, "abrasive_density");
+    require_positive(water_density, where, "water_density");
+    require(std::isfinite(exit_velocity) && exit_velocity >= 0, where, "exit_velocity must be finite and >= 0",
+            exit_velocity);
+    if (exit_velocity == 0) require_positive(pressure, where, "pressure");
+    require_in_range(velocity_coefficient, 0.0, 1.0, where, "velocity_coefficient");
+    require(std::isfinite(air_density) && air_density >= 0, where, "air_density must be finite and >= 0", air_density);
+    require(std::isfinite(drag_coefficient) && drag_coefficient >= 0, where,
+            "drag_coefficient must be finite and >= 0", drag_coefficient);
+    require(std::isfinite(standoff) && standoff >= 0, where, "standoff must be finite and >= 0", standoff);
+    require(std::isfinite(time_step) && time_step >= 0, where, "time_step must be finite and >= 0", time_step);
+    require_positive(displacement_fraction, where, "displacement_fraction");
+    require_positive(settle_time_step, where, "settle_time_step");
+    require(settle_max_steps > 0, where, "settle_max_steps must be > 0", settle_max_steps);
+    if (target_friction)
+      require(std::isfinite(*target_friction) && *target_friction >= 0, where, "target_friction must be finite and >= 0",
+              *target_friction);
+    require(sink_radius > canon_diameter / 2, where, "sink_radius must exceed the canon radius", sink_radius);
+    require(std::isfinite(end_time) && end_time >= 0, where, "end_time must be finite and >= 0", end_time);
+    rings.validate();
+  }
+};
+
+/// What the sample preparation measured.
+struct sample_report {
+  std::size_t beads_requested = 0;   ///< drawn from the granulometry [-]
+  std::size_t beads = 0;             ///< deposited and kept [-]
+  std::size_t dropped = 0;           ///< the deposit could not place them [-]
+  double deposit_packing_fraction = 0;  ///< geometric deposit [-]
+  double height = 0;                 ///< H_s after settling, max(z + r) [m]
+  double volume = 0;                 ///< V = π R_c² H_s [m³]
+  double packing_fraction = 0;       ///< bead volume / V after settling [-]
+  int settle_steps = 0;              ///< NSCD steps of the settling [-]
+  bool settled = false;              ///< KE fell below the threshold within the cap
+  phase_assignment phases{};         ///< abrasive beads, ρ_wb, KS check
+  double mean_drag_length = 0;       ///< λ̄ = mean of λ_k over the beads (MODEL.md eq. λ) [m]
+};
+
+/// A run: the sample, the launch, and the sensor's raw data (post-processing is separate).
+struct jet_run {
+  jet_parameters parameters{};
+  sample_report sample{};
+  double exit_velocity = 0;          ///< v0 [m/s]
+  double time_step = 0;              ///< Δt of the flight [s]
+  double canon_area = 0;             ///< S = π R_c² [m²]
+  std::size_t beads_removed = 0;     ///< by the sinks [-]
+  run_totals flight{};               ///< cost and accuracy of the flight
+  double deposit_seconds = 0, settle_seconds = 0, flight_seconds = 0;  ///< wall time per phase [s]
+  std::optional<target_sensor> sensor; ///< rings and F(t)
+};
+
+
+}  // namespace moreau::jet
