@@ -5,6 +5,9 @@
 //   q_{i+1} = q_i + Δt[(1−θ) v_i + θ v_{i+1}] = q_m + θ Δt v_{i+1}
 // Orientations: R_{i+1} = exp(Δt ω_{i+θ}) R_i with ω_{i+θ} = (1−θ)ω_i + θ ω_{i+1}, renormalised.
 // θ = 1/2 integrates a constant force exactly (free fall) and is LMGC90's usual choice.
+//
+// step() is the whole step, stage by stage in the order the data flows; the world offers the
+// stages (scene/world.hpp, scene/polyhedral_world.hpp) and the θ-method kernels below.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +33,19 @@ struct moreau_jean {
   static void validate(const parameters& p, std::string_view where) {
     require_in_range(p.theta, 0.5, 1.0, where, "theta");
     require_positive(p.max_displacement_ratio, where, "max_displacement_ratio");
+  }
+
+  /// One step of a world's stages `s` over Δt.
+  template <class Stages, class T> static void step(Stages& s, T dt) {
+    const T theta = s.theta();
+    s.predict(dt, theta);         // state check and step guard; q_m = q + (1−θ)Δt v (R_m)
+    s.detect();                   // broad + narrow phase at q_m, within the alert distance
+    s.match();                    // last step's contacts found (contact order, warm-start index)
+    s.free_velocity(dt);          // v_free = v + Δt (g + drag), ω_free
+    s.assemble(dt);               // local problem: W_αα, q_α = H_αᵀ v_free + bias, μ, warm start
+    s.solve();                    // the Solver policy: impulses p, v_{i+1} = v_free + M⁻¹ H p
+    s.update(dt, theta);          // q = q_m + θΔt v_{i+1}, orientations, v ← v_{i+1}
+    s.store_contacts(dt, theta);  // memory for the next step; interpenetration at the step end
   }
 
   /// q_m = q + (1−θ)Δt v.

@@ -4,8 +4,8 @@
 // W_αα, stepped by Moreau–Jean (MODEL.md §4.1; DESIGN.md §1). `world<Config>` picks it by
 // partial specialization whenever Config::shapes contains shapes::convex_polyhedron<scalar>.
 //
-// One step, as data flowing:
-//   validate state + step guard → x_m = x + (1−θ)Δt v, R_m = torque-free rotation over (1−θ)Δt
+// One step is integrators::moreau_jean::step over implicit_stages, as data flowing:
+//   predict: validate state + step guard → x_m = x + (1−θ)Δt v, R_m = torque-free rotation over (1−θ)Δt
 //   → grid over the bounding spheres at q_m → narrow phase per pair of shape types present
 //     (manifolds of ≤ 8 points; one point per vertex near a tube, polyhedron_contacts.hpp)
 //     → match last step's points (warm start)
@@ -444,40 +444,70 @@ class world<Config> {
     return {speed, bodies_.empty() ? scalar(0) : inscribed};
   }
 
-  void step_moreau_jean(scalar dt) {
-    const auto t_detect = clock::now();
-    const scalar theta = scalar(def_.integrator.theta);
-    const state_extent extent = check_state(dt);
-    const scalar alert = scalar(def_.alert_distance) + scalar(def_.alert_fraction) * extent.min_inscribed +
-                         2 * (extent.max_point_speed + def_.gravity.norm() * dt) * dt;
-    predict(dt, theta);
-    detect(alert);
-    if constexpr (solver_type::order::is_shuffled) {
-      split_mix64 rng(def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (step_count_ + 1)));
-      moreau::shuffle(detected_.begin(), detected_.size(), rng);
+  // ---- Moreau–Jean: the stages integrators::moreau_jean::step drives -----------------
+
+  class implicit_stages {
+   public:
+    explicit implicit_stages(world& w) : w_(w) {}
+    [[nodiscard]] scalar theta() const noexcept { return scalar(w_.def_.integrator.theta); }
+
+    void predict(scalar dt, scalar theta) {
+      t_ = clock::now();
+      const state_extent extent = w_.check_state(dt);
+      alert_ = scalar(w_.def_.alert_distance) + scalar(w_.def_.alert_fraction) * extent.min_inscribed +
+               2 * (extent.max_point_speed + w_.def_.gravity.norm() * dt) * dt;
+      w_.predict(dt, theta);
     }
-    index_previous();
+    void detect() { w_.detect(alert_); }
+    void match() {
+      if constexpr (solver_type::order::is_shuffled) {
+        split_mix64 rng(w_.def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (w_.step_count_ + 1)));
+        moreau::shuffle(w_.detected_.begin(), w_.detected_.size(), rng);
+      }
+      w_.index_previous();
+      w_.report_.detection_seconds = seconds_since(t_);
+    }
+    void free_velocity(scalar dt) {
+      t_ = clock::now();
+      w_.free_velocity(dt);
+    }
+    void assemble(scalar dt) {
+      w_.assemble(dt);
+      w_.report_.free_velocity_seconds = seconds_since(t_);
+    }
+    void solve() {
+      t_ = clock::now();
+      w_.report_.solver = w_.solver_.solve(w_.problem(), w_.def_.solver);
+      w_.report_.solve_seconds = seconds_since(t_);
+    }
+    void update(scalar dt, scalar theta) {
+      t_ = clock::now();
+      w_.update(dt, theta);
+    }
+    void store_contacts(scalar dt, scalar theta) {
+      w_.measure_interpenetration(w_.problem(), dt, theta);
+      w_.remember_contacts();
+      w_.last_dt_ = dt;
+      w_.report_.bodies = w_.bodies_.size();
+      w_.report_.contacts = w_.records_.size();
+      w_.report_.update_seconds = seconds_since(t_);
+    }
+
+   private:
+    world& w_;
+    clock::time_point t_{};
+    scalar alert_ = 0;
+  };
+
+  // The step's local problem over the records and the velocity accumulators (matrix-free).
+  [[nodiscard]] contact::rigid_contact_problem<scalar> problem() noexcept {
+    return {records_, free_local_, velocity_, spin_, inverse_inertia_};
+  }
+
+  void step_moreau_jean(scalar dt) {
     report_ = {};
-    report_.detection_seconds = seconds_since(t_detect);
-
-    const auto t_free = clock::now();
-    free_velocity(dt);
-    assemble(dt);
-    report_.free_velocity_seconds = seconds_since(t_free);
-
-    const auto t_solve = clock::now();
-    const contact::rigid_contact_problem<scalar> problem{records_, free_local_, velocity_, spin_, inverse_inertia_};
-    report_.solver = solver_.solve(problem, def_.solver);
-    report_.solve_seconds = seconds_since(t_solve);
-
-    const auto t_update = clock::now();
-    measure_interpenetration(problem, dt, theta);
-    update(dt, theta);
-    remember_contacts();
-    last_dt_ = dt;
-    report_.bodies = bodies_.size();
-    report_.contacts = records_.size();
-    report_.update_seconds = seconds_since(t_update);
+    implicit_stages stages(*this);
+    integrator_type::step(stages, dt);
   }
 
   // x_m = x + (1−θ)Δt v; (R_m, L): the torque-free rotation over (1−θ)Δt from (R, L = J ω),
@@ -489,8 +519,8 @@ class world<Config> {
     predicted_orientation_.resize(n);
     inverse_inertia_.resize(n + 1);
     momentum_.resize(n);
+    integrator_type::predict(bodies_.position, bodies_.velocity, dt, theta, predicted_);
     for (std::size_t i = 0; i < n; ++i) {
-      predicted_[i] = bodies_.position[i] + h * bodies_.velocity[i];
       momentum_[i] = angular_momentum(i);
       predicted_orientation_[i] = free_rotation(bodies_.orientation[i], momentum_[i], bodies_.principal_inertia[i], h);
       const mat3<scalar> r = predicted_orientation_[i].toRotationMatrix();
@@ -701,8 +731,8 @@ class world<Config> {
   // = J_m ω, then the torque-free rotation over θΔt from (R_m, L⁺); ω_{i+1} = R I⁻¹ Rᵀ L⁺.
   void update(scalar dt, scalar theta) {
     const std::size_t n = bodies_.size();
+    integrator_type::update_positions(predicted_, velocity_.data(), dt, theta, bodies_.position);
     for (std::size_t i = 0; i < n; ++i) {
-      bodies_.position[i] = predicted_[i] + theta * dt * velocity_[i];
       bodies_.velocity[i] = velocity_[i];
       const quat<scalar>& qm = predicted_orientation_[i];
       const vec3<scalar>& inertia = bodies_.principal_inertia[i];

@@ -2,11 +2,12 @@
 // The composition root: bodies, walls, materials and the persistent contact set of one
 // simulation, stepped by the configured integrator (DESIGN.md §1).
 //
-// One Moreau–Jean step, as data flowing:
-//   validate state + step guard → q_m = q + (1−θ)Δt v → grid over q_m → narrow phase
-//   → match last step's contacts (warm start p, continuous tangent frame)
-//   → v_free = v + Δt g (+ drag) → assemble records (W_αα, bias, μ) → NLGS
-//   → q = q_m + θΔt v_{i+1}, R = exp(Δt ω_θ) R → keep contacts for the next step.
+// One Moreau–Jean step is integrators::moreau_jean::step over implicit_stages below:
+//   predict (state check, step guard, q_m = q + (1−θ)Δt v) → detect (grid over q_m, narrow
+//   phase) → match (contact order, last step's contacts indexed) → free velocity (v + Δt g,
+//   drag) → assemble (records: W_αα, bias, μ, warm start p, continuous tangent frame) → solve
+//   (NLGS) → update (q = q_m + θΔt v_{i+1}, R = exp(Δt ω_θ) R) → store contacts (memory for
+//   the next step; taken during the solver's last check when its checks visit the contacts).
 //
 // Warm start and persistence: a contact is keyed by (body slot a, partner), the partner
 // being body slot b > a or a wall. Last step's contacts are indexed by a with a counting
@@ -170,6 +171,7 @@ template <class Config> class world {
     const std::size_t removed = bodies_.compact(keep, new_slot_);
     if (removed == 0) return 0;
     renumber_contacts();
+    bodies_changed();  // an explicit integrator's forces are per slot
     return removed;
   }
 
@@ -201,6 +203,7 @@ template <class Config> class world {
     for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;
     bodies_.permute(order, new_slot_);
     renumber_contacts();
+    bodies_changed();
   }
 
   /// Tell the world that body states were edited through bodies(): explicit integrators then
@@ -433,70 +436,120 @@ template <class Config> class world {
     return {v_max, bodies_.empty() ? scalar(0) : r_min};
   }
 
-  void step_moreau_jean(scalar dt) {
-    const auto t_detect = clock::now();
-    const scalar theta = scalar(def_.integrator.theta);
-    const state_extent extent = check_state(dt);
-    const scalar alert = scalar(def_.alert_distance) + scalar(def_.alert_fraction) * extent.min_radius +
-                         2 * (extent.max_speed + def_.gravity.norm() * dt) * dt;
-    integrator_type::predict(bodies_.position, bodies_.velocity, dt, theta, predicted_);
-    detect(predicted_, alert);
-    if constexpr (solver_type::order::is_shuffled) {
-      split_mix64 rng(def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (step_count_ + 1)));
-      shuffle_contacts_(detected_, bodies_.size(), [](const detected_contact& d) { return d.a; }, rng);
+  // ---- Moreau–Jean: the stages integrators::moreau_jean::step drives -----------------
+
+  // Interpenetration at the end of the step, g_end ≈ g_m + θΔt u_n,i+1 (the first-order gap)
+  // relative to the local radius: its largest value and its sum over the contacts.
+  struct interpenetration_sums {
+    double max_ratio = 0;
+    double sum_ratio = 0;
+  };
+
+  class implicit_stages {
+   public:
+    explicit implicit_stages(world& w) : w_(w) {}
+    [[nodiscard]] scalar theta() const noexcept { return scalar(w_.def_.integrator.theta); }
+
+    void predict(scalar dt, scalar theta) {
+      t_ = clock::now();
+      dt_ = dt;
+      const state_extent extent = w_.check_state(dt);
+      alert_ = scalar(w_.def_.alert_distance) + scalar(w_.def_.alert_fraction) * extent.min_radius +
+               2 * (extent.max_speed + w_.def_.gravity.norm() * dt) * dt;
+      integrator_type::predict(w_.bodies_.position, w_.bodies_.velocity, dt, theta, w_.predicted_);
     }
-    index_previous();
-    report_ = {};
-    report_.detection_seconds = seconds_since(t_detect);
-
-    const auto t_free = clock::now();
-    free_velocity(dt);
-    assemble(dt);
-    report_.free_velocity_seconds = seconds_since(t_free);
-
-    const auto t_solve = clock::now();
-    contact::contact_problem<record_type> problem{records_, {}, velocity_, {}};
-    if constexpr (record_type::has_levers) problem.spin = spin_;
-    problem.free_velocity_squared_sum = free_velocity_squared_sum_;
+    void detect() { w_.detect(w_.predicted_, alert_); }
+    // The contact order of this step (a fresh shuffle from the solver seed and the step count,
+    // tiled by body), then last step's contacts indexed by body for the warm start.
+    void match() {
+      if constexpr (solver_type::order::is_shuffled) {
+        split_mix64 rng(w_.def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (w_.step_count_ + 1)));
+        w_.shuffle_contacts_(w_.detected_, w_.bodies_.size(), [](const detected_contact& d) { return d.a; }, rng);
+      }
+      w_.index_previous();
+      w_.report_.detection_seconds = seconds_since(t_);
+    }
+    void free_velocity(scalar dt) {
+      t_ = clock::now();
+      w_.free_velocity(dt);
+    }
+    void assemble(scalar dt) {
+      w_.assemble(dt);
+      w_.report_.free_velocity_seconds = seconds_since(t_);
+    }
     // A solver whose checks visit the contacts (nonlinear_gauss_seidel::no_visit) hands over
     // the solved local velocities at its last check: the interpenetration and the memory for
     // the next step are taken there (so inside the solve time), not in one more pass over the
-    // records. The velocities are the same, so are the results, bit for bit.
-    interpenetration_sums pen;
-    lay_out_memory();
-    auto at_check = [&](std::size_t k, const impulse_type& u) {
-      if (k == 0) pen = {};  // a new check: only the last one counts
-      if constexpr (record_type::has_tangent)
-        measure_and_remember(k, u[0], dt, theta, pen);
+    // records (store_contacts). The velocities are the same, so are the results, bit for bit.
+    void solve() {
+      t_ = clock::now();
+      const problem_type problem = w_.problem();
+      w_.lay_out_memory();
+      auto at_check = [&](std::size_t k, const impulse_type& u) {
+        if (k == 0) sums_ = {};  // a new check: only the last one counts
+        if constexpr (record_type::has_tangent)
+          w_.measure_and_remember(k, u[0], dt_, theta(), sums_);
+        else
+          w_.measure_and_remember(k, u, dt_, theta(), sums_);
+      };
+      if constexpr (checks_visit)
+        w_.report_.solver = w_.solver_.solve(problem, w_.def_.solver, at_check);
       else
-        measure_and_remember(k, u, dt, theta, pen);
-    };
-    constexpr bool checks_visit = requires { solver_.solve(problem, def_.solver, at_check); };
-    if constexpr (checks_visit)
-      report_.solver = solver_.solve(problem, def_.solver, at_check);
-    else
-      report_.solver = solver_.solve(problem, def_.solver);
-    report_.solve_seconds = seconds_since(t_solve);
-
-    const auto t_update = clock::now();
-    integrator_type::update_positions(predicted_, velocity_.data(), dt, theta, bodies_.position);
-    std::copy_n(velocity_.begin(), bodies_.size(), bodies_.velocity.begin());
-    if constexpr (has_rotation) {
-      if constexpr (record_type::has_levers)
-        integrator_type::update_orientations(bodies_.orientation, bodies_.angular_velocity, spin_.data(), dt, theta);
-      else
-        integrator_type::update_orientations(bodies_.orientation, bodies_.angular_velocity,
-                                             bodies_.angular_velocity.data(), dt, theta);
+        w_.report_.solver = w_.solver_.solve(problem, w_.def_.solver);
+      w_.report_.solve_seconds = seconds_since(t_);
     }
-    if constexpr (!checks_visit)
-      for (std::size_t k = 0; k < records_.size(); ++k)
-        measure_and_remember(k, problem.normal_velocity(records_[k]), dt, theta, pen);
-    report_.max_interpenetration = pen.max_ratio;
-    report_.mean_interpenetration = records_.empty() ? 0.0 : pen.sum_ratio / double(records_.size());
-    last_dt_ = dt;
-    report_.bodies = bodies_.size();
-    report_.contacts = records_.size();
-    report_.update_seconds = seconds_since(t_update);
+    void update(scalar dt, scalar theta) {
+      t_ = clock::now();
+      auto& b = w_.bodies_;
+      integrator_type::update_positions(w_.predicted_, w_.velocity_.data(), dt, theta, b.position);
+      std::copy_n(w_.velocity_.begin(), b.size(), b.velocity.begin());
+      if constexpr (has_rotation) {
+        if constexpr (record_type::has_levers)
+          integrator_type::update_orientations(b.orientation, b.angular_velocity, w_.spin_.data(), dt, theta);
+        else
+          integrator_type::update_orientations(b.orientation, b.angular_velocity, b.angular_velocity.data(), dt, theta);
+      }
+    }
+    void store_contacts(scalar dt, scalar theta) {
+      if constexpr (!checks_visit) {
+        const problem_type problem = w_.problem();
+        for (std::size_t k = 0; k < w_.records_.size(); ++k)
+          w_.measure_and_remember(k, problem.normal_velocity(w_.records_[k]), dt, theta, sums_);
+      }
+      auto& r = w_.report_;
+      r.max_interpenetration = sums_.max_ratio;
+      r.mean_interpenetration = w_.records_.empty() ? 0.0 : sums_.sum_ratio / double(w_.records_.size());
+      w_.last_dt_ = dt;
+      r.bodies = w_.bodies_.size();
+      r.contacts = w_.records_.size();
+      r.update_seconds = seconds_since(t_);
+    }
+
+   private:
+    world& w_;
+    clock::time_point t_{};
+    scalar alert_ = 0;
+    scalar dt_ = 0;
+    interpenetration_sums sums_{};
+  };
+
+  using problem_type = contact::contact_problem<record_type>;
+  static constexpr bool checks_visit =
+      requires(solver_type& s, const problem_type& p, const typename solver_type::parameters& prm) {
+        s.solve(p, prm, [](std::size_t, const impulse_type&) {});
+      };
+  // The step's local problem over the records and the velocity accumulators (matrix-free).
+  [[nodiscard]] problem_type problem() noexcept {
+    problem_type p{records_, {}, velocity_, {}};
+    if constexpr (record_type::has_levers) p.spin = spin_;
+    p.free_velocity_squared_sum = free_velocity_squared_sum_;
+    return p;
+  }
+
+  void step_moreau_jean(scalar dt) {
+    report_ = {};
+    implicit_stages stages(*this);
+    integrator_type::step(stages, dt);
   }
 
   // Broad + narrow phase at the configuration x (q_m for Moreau–Jean, q for explicit steps).
@@ -736,13 +789,6 @@ template <class Config> class world {
     }
   }
 
-  // Contact k after the solve, u_n its normal velocity at the end of the step: the
-  // interpenetration g_end ≈ g_m + θΔt u_n,i+1 (the first-order gap at the end of the step)
-  // relative to the local radius, and the contact's memory for the next step.
-  struct interpenetration_sums {
-    double max_ratio = 0;
-    double sum_ratio = 0;
-  };
   // Where this step's records leave their memory for the next one, once assemble() has read
   // last step's. In body order when the shuffle sorted the contacts by body: record k writes
   // slot memory_slot_[k], so the next step finds a body's contacts side by side, and the writes
@@ -765,6 +811,8 @@ template <class Config> class world {
     previous_by_body_ = false;
   }
 
+  // Contact k after the solve, u_n its normal velocity at the end of the step: its
+  // interpenetration, and its memory for the next step.
   void measure_and_remember(std::size_t k, scalar u_n, scalar dt, scalar theta, interpenetration_sums& sums) {
     const scalar g_end = info_[k].gap + theta * dt * u_n;
     const double ratio = double(std::max(scalar(0), -g_end) / info_[k].local_radius);
