@@ -6,3 +6,5 @@
 #include <moreau/contact/contact_record.hpp>
 #include <moreau/contact/detection.hpp>
 #include <moreau/contact/laws.hpp>
+#include <moreau/contact/local_problem.hpp>
+#include <moreau/contact/rigid_contact_problem.hpp>

@@ -4,6 +4,9 @@
 
 #include <moreau/solvers/concepts.hpp>
 #include <moreau/solvers/contact_order.hpp>
+#include <moreau/solvers/block_gauss_seidel.hpp>
 #include <moreau/solvers/convergence.hpp>
+#include <moreau/solvers/local_problem.hpp>
+#include <moreau/solvers/local_solve.hpp>
 #include <moreau/solvers/nonlinear_gauss_seidel.hpp>
 #include <moreau/solvers/projected_jacobi.hpp>

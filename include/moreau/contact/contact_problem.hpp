@@ -98,30 +98,4 @@ template <std::floating_point T, int D, bool R>
   }
 }
 
-/// Exact solution of the single-contact problem with the others frozen (MODEL.md §4.3),
-/// for diagonal isotropic W_αα = diag(w_n, w_t, w_t). `u` is the current local velocity
-/// (accumulators, no bias); b = u + bias − W p_old, so
-///   p_n = max(0, p_n,old − (u_n + bias)/w_n),  p_T = p_T,old − u_T/w_t, then
-///   if ‖p_T‖ > μ p_n: p_T ← μ p_n p_T/‖p_T‖ (sliding).
-/// The normal part does not depend on p_T (no coupling), so the radial projection is exact.
-template <std::floating_point T, int D, bool R>
-[[nodiscard]] MOREAU_FORCE_INLINE typename contact_record<T, D, R>::impulse_type local_solution(
-    const contact_record<T, D, R>& c, const typename contact_record<T, D, R>::impulse_type& u) noexcept {
-  if constexpr (D == 3) {
-    const T pn = std::max(T(0), c.impulse[0] - (u[0] + c.bias) * c.inverse_w_n);
-    T pt = c.impulse[1] - u[1] * c.tangent.inverse_w_t;
-    T ps = c.impulse[2] - u[2] * c.tangent.inverse_w_t;
-    const T limit = c.tangent.friction * pn;
-    const T norm2 = pt * pt + ps * ps;
-    if (norm2 > limit * limit) {
-      const T scale = norm2 > T(0) ? limit / std::sqrt(norm2) : T(0);
-      pt *= scale;
-      ps *= scale;
-    }
-    return {pn, pt, ps};
-  } else {
-    return std::max(T(0), c.impulse - (u + c.bias) * c.inverse_w_n);
-  }
-}
-
 }  // namespace moreau::contact

@@ -10,7 +10,7 @@
 //   W_αα = (1/m_a + 1/m_b) I + Gᵀ([ℓ_a]×ᵀ J_a⁻¹ [ℓ_a]× + [ℓ_b]×ᵀ J_b⁻¹ [ℓ_b]×) G.
 // A sphere pair has ℓ ∥ n, and W_αα = diag(w_n, w_t, w_t): such records are flagged isotropic and
 // take the exact closed form (the sphere world's fast path); the others take the general local
-// solve (solvers/block_gauss_seidel.hpp, solve_one_contact).
+// solve (solvers/local_solve.hpp, solve_one_contact).
 #pragma once
 
 #include <cstdint>

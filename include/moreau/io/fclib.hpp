@@ -26,7 +26,7 @@
 #include <hdf5.h>
 
 #include <moreau/core/error.hpp>
-#include <moreau/solvers/local_problem.hpp>
+#include <moreau/contact/local_problem.hpp>
 
 namespace moreau::io {
 
@@ -65,7 +65,7 @@ struct fclib_global_data {
 struct fclib_problem {
   fclib_formulation formulation = fclib_formulation::local;  ///< what the file held
   int space_dimension = 3;                                    ///< spacedim; only 3 is read [-]
-  solvers::local_problem problem;                             ///< W, q, μ (condensed when global)
+  contact::local_problem problem;                             ///< W, q, μ (condensed when global)
   std::optional<fclib_global_data> global;                    ///< M, H, f, w when the file was global
   std::optional<fclib_info> info;                             ///< /…/info when present
   std::optional<fclib_solution> solution;                     ///< /solution when present (not always a reference)
@@ -349,7 +349,7 @@ inline void write_solution(hid_t location, const std::string& name, const fclib_
 
 /// W = Hᵀ M⁻¹ H and q = Hᵀ M⁻¹ f + w, with M checked symmetric (to 1e-12 relative) and
 /// positive definite (all LDLᵀ pivots > 0).
-[[nodiscard]] inline solvers::local_problem condense(const fclib_global_data& g, const Eigen::VectorXd& friction,
+[[nodiscard]] inline contact::local_problem condense(const fclib_global_data& g, const Eigen::VectorXd& friction,
                                                      const hdf5_context& ctx) {
   const Eigen::SparseMatrix<double> asymmetry = g.mass - Eigen::SparseMatrix<double>(g.mass.transpose());
   require(asymmetry.norm() <= 1e-12 * g.mass.norm(), ctx.where, "FCLIB global M must be symmetric (file)", ctx.file);
@@ -360,8 +360,8 @@ inline void write_solution(hid_t location, const std::string& name, const fclib_
   const Eigen::SparseMatrix<double> minv_h = ldlt.solve(g.constraint);
   const Eigen::SparseMatrix<double> w = Eigen::SparseMatrix<double>(g.constraint.transpose()) * minv_h;
   const Eigen::VectorXd minv_f = ldlt.solve(g.momentum);
-  solvers::local_problem p;
-  p.delassus = solvers::block_sparse_matrix::from_sparse(w);
+  contact::local_problem p;
+  p.delassus = contact::block_sparse_matrix::from_sparse(w);
   p.free_velocity = g.constraint.transpose() * minv_f + g.offset;
   p.friction = friction;
   return p;
@@ -400,7 +400,7 @@ inline void write_solution(hid_t location, const std::string& name, const fclib_
     const Eigen::SparseMatrix<double> w = detail::read_sparse(f, root + "W", ctx);
     require(w.rows() == n3 && w.cols() == n3, ctx.where, "FCLIB local W must be 3n x 3n for n = size of mu (rows)",
             w.rows());
-    out.problem.delassus = solvers::block_sparse_matrix::from_sparse(w);
+    out.problem.delassus = contact::block_sparse_matrix::from_sparse(w);
     out.problem.free_velocity = detail::read_vector(f, root + "vectors/q", ctx);
     out.problem.friction = friction;
   } else {
@@ -418,7 +418,7 @@ inline void write_solution(hid_t location, const std::string& name, const fclib_
     out.problem = detail::condense(g, friction, ctx);
     out.global = std::move(g);
   }
-  solvers::validate(out.problem, ctx.where);
+  contact::validate(out.problem, ctx.where);
 
   if (detail::exists(f, root + "info")) {
     fclib_info info;
@@ -441,7 +441,7 @@ inline void write_solution(hid_t location, const std::string& name, const fclib_
 /// is not written. Throws moreau::error when the file cannot be written.
 inline void write_fclib_local(const std::filesystem::path& path, const fclib_problem& data) {
   const detail::hdf5_context ctx{"moreau::io::write_fclib_local", path.string()};
-  solvers::validate(data.problem, ctx.where);
+  contact::validate(data.problem, ctx.where);
   const detail::hdf5_quiet quiet;
   const detail::hdf5_handle file(H5Fcreate(path.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
   require(file.valid(), ctx.where, "cannot create the HDF5 file", ctx.file);
@@ -470,7 +470,7 @@ inline void write_fclib_local(const std::filesystem::path& path, const fclib_pro
 }
 
 /// Writes one local problem (e.g. a step's, for the FCLIB tools) with an optional info group.
-inline void write_fclib_local(const std::filesystem::path& path, const solvers::local_problem& problem,
+inline void write_fclib_local(const std::filesystem::path& path, const contact::local_problem& problem,
                               std::optional<fclib_info> info = std::nullopt) {
   fclib_problem data;
   data.problem = problem;

@@ -62,7 +62,7 @@
 #include <moreau/scene/world.hpp>
 #include <moreau/shapes/convex_polyhedron.hpp>
 #include <moreau/shapes/sphere.hpp>
-#include <moreau/solvers/block_gauss_seidel.hpp>
+#include <moreau/solvers/local_solve.hpp>
 #include <moreau/solvers/nonlinear_gauss_seidel.hpp>
 
 namespace moreau {

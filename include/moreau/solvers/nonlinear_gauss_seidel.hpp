@@ -2,7 +2,7 @@
 // Nonlinear (projected, block) Gauss–Seidel for the frictional contact problem of one step
 // (MODEL.md eq. 1, §4.3; Jean 1999; LMGC90 nlgs). Matrix-free: contact α reads its bodies'
 // velocity accumulators, so b_α = u_α − W_αα p_α,old (+ bias) holds the other contacts'
-// current impulses, solves its local problem exactly (contact_problem.hpp) and pushes
+// current impulses, solves its local problem exactly (local_solve.hpp) and pushes
 // Δp_α back with M⁻¹ H_α:
 //
 //   for each block of k sweeps (the first block is 1 sweep): k = sweeps_per_check
@@ -32,11 +32,11 @@
 #include <moreau/contact/rigid_contact_problem.hpp>
 #include <moreau/core/cone.hpp>
 #include <moreau/core/error.hpp>
-#include <moreau/solvers/block_gauss_seidel.hpp>
 #include <moreau/solvers/concepts.hpp>
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/convergence.hpp>
 #include <moreau/solvers/lmgc90_norms.hpp>
+#include <moreau/solvers/local_solve.hpp>
 
 namespace moreau::solvers {
 
@@ -145,7 +145,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
         sum_u += double(square(u_open));
         continue;
       }
-      const auto r1 = contact::local_solution(c, u);
+      const auto r1 = local_solution(c, u);
       // W = diag(w_n, w_t, w_t): Wr⁰, Wr¹ from one diagonal (2 divisions).
       const auto w = contact::delassus_diagonal(c);
       sums.add(r0, r1, decltype(r0)(scale(w, r0)), decltype(r0)(scale(w, r1)));
@@ -196,7 +196,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       const int sweeps = block == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;
       for (int sweep = 0; sweep < sweeps; ++sweep) {
         for (auto& c : problem.contacts) {
-          vec3<T> p = rigid_local_solution(c, problem.local_velocity(c), params.local);
+          vec3<T> p = local_solution(c, problem.local_velocity(c), params.local);
           if (omega != T(1)) p = relaxed(p, c.impulse, omega, c.friction);
           const vec3<T> dp = p - c.impulse;
           c.impulse = p;
@@ -209,25 +209,6 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     return report;
   }
 
-  /// The local solution of one general contact with the others frozen: b = u + bias e_N − W p,
-  /// closed form when isotropic, else solve_one_contact from the current impulse.
-  template <std::floating_point T>
-  [[nodiscard]] static vec3<T> rigid_local_solution(const contact::rigid_contact_record<T>& c, const vec3<T>& u,
-                                                    const local_solve_settings& settings) noexcept {
-    vec3<T> b = u - c.delassus * c.impulse;
-    b[0] += c.bias;
-    // Take-off: r = 0 solves the one-contact problem iff b_n ≥ 0 (then û = b + μ‖b_T‖e_N ∈ K*_μ);
-    // the open contacts of a pile (gap within the alert distance) skip the Newton solve.
-    if (b[0] >= T(0)) return vec3<T>::Zero();
-    if (c.isotropic)
-      return detail::exact_isotropic_solution(1 / double(c.delassus(0, 0)), 1 / double(c.delassus(1, 1)),
-                                              b.template cast<double>(), double(c.friction))
-          .template cast<T>();
-    return solve_one_contact(c.delassus.template cast<double>(), b.template cast<double>(), double(c.friction),
-                             c.impulse.template cast<double>(), settings)
-        .reaction.template cast<T>();
-  }
-
   /// LMGC90 norms with the full W_αα and the natural map, at the current impulses.
   template <std::floating_point T>
   static convergence_measures measure(const contact::rigid_contact_problem<T>& problem,
@@ -238,7 +219,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       const auto& c = problem.contacts[k];
       const vec3<T> u = problem.local_velocity(c);
       const vec3<T> r0 = c.impulse;
-      const vec3<T> r1 = rigid_local_solution(c, u, settings);
+      const vec3<T> r1 = local_solution(c, u, settings);
       sums.add(r0, r1, vec3<T>(c.delassus * r0), vec3<T>(c.delassus * r1));
       vec3<T> u_full = u;
       u_full[0] += c.bias;
@@ -263,7 +244,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       // up to the sign of zero; open contacts within the alert distance are a third of a
       // settling bed's.
       if (is_zero(c.impulse) && problem.normal_velocity(c) + c.bias >= T(0)) continue;
-      impulse p = contact::local_solution(c, problem.local_velocity(c));
+      impulse p = local_solution(c, problem.local_velocity(c));
       if constexpr (Relaxed) {
         if constexpr (Record::has_tangent)
           p = relaxed(p, c.impulse, omega, c.tangent.friction);

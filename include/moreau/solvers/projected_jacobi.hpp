@@ -54,7 +54,7 @@ template <class Criterion = criteria::qm16> class projected_jacobi {
       for (int sweep = 0; sweep < params.sweeps_per_check; ++sweep) {
         for (std::size_t k = 0; k < problem.size(); ++k) {
           const Record& c = problem.contacts[k];
-          next[k] = omega * contact::local_solution(c, problem.local_velocity(c)) + (T(1) - omega) * c.impulse;
+          next[k] = omega * local_solution(c, problem.local_velocity(c)) + (T(1) - omega) * c.impulse;
         }
         for (std::size_t k = 0; k < problem.size(); ++k) {
           Record& c = problem.contacts[k];

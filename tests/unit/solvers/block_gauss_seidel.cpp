@@ -131,7 +131,7 @@ TEST_CASE("diagonal isotropic W: general local solvers agree with the exact sphe
     c.bias = 0.2 * rng.uniform();
     c.impulse = {rng.uniform(), 0.2 * (rng.uniform() - 0.5), 0.2 * (rng.uniform() - 0.5)};
     const vec3<double> u{2 * rng.uniform() - 1, 2 * rng.uniform() - 1, 2 * rng.uniform() - 1};
-    const vec3<double> exact = contact::local_solution(c, u);
+    const vec3<double> exact = solvers::local_solution(c, u);
     // b = u + bias e_N − W p_old: the velocity at r = 0 with the other contacts frozen.
     const Eigen::Vector3d wdiag(1 / c.inverse_w_n, 1 / c.tangent.inverse_w_t, 1 / c.tangent.inverse_w_t);
     const Eigen::Matrix3d w = wdiag.asDiagonal();

@@ -45,7 +45,7 @@ TEST_CASE("exact local solution for a diagonal sphere contact", "[contact][local
     c.bias = 0.2 * rng.uniform();
     c.impulse = {rng.uniform(), 0.2 * (rng.uniform() - 0.5), 0.2 * (rng.uniform() - 0.5)};
     const vec3<double> u{2 * rng.uniform() - 1, 2 * rng.uniform() - 1, 2 * rng.uniform() - 1};
-    const vec3<double> p = contact::local_solution(c, u);
+    const vec3<double> p = solvers::local_solution(c, u);
     const vec3<double> w{1 / c.inverse_w_n, 1 / c.tangent.inverse_w_t, 1 / c.tangent.inverse_w_t};
     const vec3<double> u_new = u + w.cwiseProduct(p - c.impulse) + vec3<double>(c.bias, 0, 0);
     const double mu = c.tangent.friction;
