@@ -82,6 +82,9 @@ file(GLOB_RECURSE moreau_static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_executable(moreau_static_tests ${moreau_static_sources})
 target_link_libraries(moreau_static_tests PRIVATE moreau_test_settings)
 add_test(NAME static.compile COMMAND moreau_static_tests)
+# The include graph: no cycle, the layering of DESIGN.md §6 (a CMake script, no build needed).
+add_test(NAME static.include_graph COMMAND ${CMAKE_COMMAND} -D ROOT=${PROJECT_SOURCE_DIR}/include -P
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/static/include_graph.cmake)
 
 # Must-not-compile tests.
 add_subdirectory(fail)

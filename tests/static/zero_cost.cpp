@@ -32,3 +32,14 @@ static_assert(sizeof(contact::contact_record<double, 1, true>) == sizeof(contact
 static_assert(sizeof(contact::contact_record<double, 1, true>) < sizeof(contact::contact_record<double, 3, false>));
 static_assert(sizeof(contact::contact_record<double, 3, false>) < sizeof(contact::contact_record<double, 3, true>));
 static_assert(std::is_same_v<contact::contact_record<double, 1, true>::impulse_type, double>);
+
+// A world without friction, rotation or drag holds less than the default one: no angular
+// velocity or inertia arrays, 1-D contact records and memory, no spin accumulators.
+namespace zero_cost_world {
+struct minimal : defaults<double> {
+  using contact_law = contact::frictionless;
+  using kinematics = translation_only;
+};
+static_assert(sizeof(world<minimal>) < sizeof(world<defaults<double>>));
+static_assert(sizeof(world<minimal>::record_type) < sizeof(world<defaults<double>>::record_type));
+}  // namespace zero_cost_world

@@ -58,10 +58,9 @@ template <std::floating_point T, int ImpulseDim, bool HasRotation> struct contac
   MOREAU_NO_UNIQUE_ADDRESS present_if<has_levers, lever_part<T>, detail::lever_tag> levers;
 
   /// s = n × t, so n = t × s. Recomputed where it is used rather than stored: 24 bytes less
-  /// per record, and at 1e5 bodies each pass over the records comes from memory: written by the
-  /// assembly, read and written back by each sweep, read by each check. Cachegrind, 1e5 layer,
-  /// 4 one-sweep steps: 34.14 → 32.53 M last-level misses, 0.5 % more instructions. The same
-  /// bits as the stored value, which assembly computed the same way.
+  /// per record, and at 1e5 bodies each pass over the records comes from memory (written by the
+  /// assembly, read and written back by each sweep, read by each check). The same bits as the
+  /// stored value, which assembly computed the same way.
   [[nodiscard]] vec3<T> second_tangent() const noexcept
     requires has_tangent
   {

@@ -59,7 +59,7 @@
 #include <moreau/core/type_list.hpp>
 #include <moreau/integrators/free_rotation.hpp>
 #include <moreau/report/step_report.hpp>
-#include <moreau/scene/world.hpp>
+#include <moreau/scene/sphere_world.hpp>
 #include <moreau/shapes/convex_polyhedron.hpp>
 #include <moreau/shapes/sphere.hpp>
 #include <moreau/solvers/local_solve.hpp>
@@ -334,6 +334,73 @@ class world<Config> {
     for (std::size_t k = 0; k < records_.size(); ++k)
       if (info_[k].partner == key) f += world_impulse(records_[k]);
     return last_dt_ > 0 ? vec3<scalar>(f / last_dt_) : f;
+  }
+
+  /// The local problem of the last step in the FCLIB local form (W, q, μ), components (n, t, s),
+  /// as the sphere world gives it: W = H M⁻¹ Hᵀ with the full inverse inertia J_m⁻¹ of each body
+  /// at the detection configuration, q the free local velocities with the Signorini bias. With
+  /// the current impulses r (impulses()), u = W r + q is the local velocity after the step.
+  [[nodiscard]] solvers::local_problem local_problem() const {
+    const std::size_t n = records_.size();
+    // H_α restricted to one body, 3×6 from (v, ω) to (u_n, u_t, u_s): [Gᵀ, −Gᵀ[ℓ]×] on a and
+    // [−Gᵀ, Gᵀ[ℓ]×] on b (u = Gᵀ[(v_a + ω_a × ℓ_a) − (v_b + ω_b × ℓ_b)]).
+    struct side {
+      std::size_t contact;
+      Eigen::Matrix<double, 3, 6> h;
+    };
+    const auto cross_matrix = [](const vec3<double>& l) {
+      Eigen::Matrix3d x;
+      x << 0, -l.z(), l.y(), l.z(), 0, -l.x(), -l.y(), l.x(), 0;
+      return x;
+    };
+    std::vector<std::vector<side>> by_body(bodies_.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      const record_type& c = records_[k];
+      const Eigen::Matrix3d gt = c.frame.template cast<double>().transpose();
+      for (int end = 0; end < 2; ++end) {
+        const std::uint32_t body = end == 0 ? c.a : c.b;
+        if (body >= bodies_.size()) continue;  // the static wall slot
+        const double sign = end == 0 ? 1.0 : -1.0;
+        const vec3<double> lever = (end == 0 ? c.lever_a : c.lever_b).template cast<double>();
+        side sd{k, Eigen::Matrix<double, 3, 6>::Zero()};
+        sd.h.template leftCols<3>() = sign * gt;
+        sd.h.template rightCols<3>() = -sign * gt * cross_matrix(lever);
+        by_body[body].push_back(sd);
+      }
+    }
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (std::size_t body = 0; body < by_body.size(); ++body) {
+      Eigen::Matrix<double, 6, 6> inverse_mass = Eigen::Matrix<double, 6, 6>::Zero();
+      inverse_mass.template topLeftCorner<3, 3>().diagonal().setConstant(double(bodies_.inverse_mass[body]));
+      inverse_mass.template bottomRightCorner<3, 3>() = inverse_inertia_[body].template cast<double>();
+      for (const side& x : by_body[body])
+        for (const side& y : by_body[body]) {
+          const Eigen::Matrix3d block = x.h * inverse_mass * y.h.transpose();
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+              if (block(i, j) != 0.0)
+                triplets.emplace_back(int(3 * x.contact) + i, int(3 * y.contact) + j, block(i, j));
+        }
+    }
+    Eigen::SparseMatrix<double> w(Eigen::Index(3 * n), Eigen::Index(3 * n));
+    w.setFromTriplets(triplets.begin(), triplets.end());
+    solvers::local_problem out;
+    out.delassus = solvers::block_sparse_matrix::from_sparse(w);
+    out.free_velocity.resize(Eigen::Index(3 * n));
+    out.friction.resize(Eigen::Index(n));
+    for (std::size_t k = 0; k < n; ++k) {
+      out.free_velocity.template segment<3>(Eigen::Index(3 * k)) = free_local_[k].template cast<double>();
+      out.friction[Eigen::Index(k)] = double(records_[k].friction);
+    }
+    return out;
+  }
+
+  /// The impulses of the last step, stacked (n, t, s) per contact [N s].
+  [[nodiscard]] Eigen::VectorXd impulses() const {
+    Eigen::VectorXd r(Eigen::Index(3 * records_.size()));
+    for (std::size_t k = 0; k < records_.size(); ++k)
+      r.template segment<3>(Eigen::Index(3 * k)) = records_[k].impulse.template cast<double>();
+    return r;
   }
 
   /// Angular momentum of body `slot` about its centroid, world frame: L = R I Rᵀ ω [kg m²/s].

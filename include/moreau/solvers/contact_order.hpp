@@ -28,16 +28,14 @@ struct shuffled {
 /// contacts gets one Fisher–Yates permutation of the detection order.
 inline constexpr std::size_t shuffle_tile = 4096;
 
-/// The random order of a shuffled sweep, local in memory. A plain permutation of 1e5 contacts
-/// sends every contact to two random bodies: on a 2.4 MB velocity array that is a cache miss
-/// each, and a sweep of 3.4e5 contacts measured 56 ns per contact against 30 ns in body order.
-/// Body order alone serializes the sweep instead (consecutive contacts share body a, so each
-/// waits for the previous velocity update: 31 ns at 1e5 contacts against 38 shuffled). So the
-/// contacts are sorted by body (counting sort, O(n + N)), cut into tiles of `shuffle_tile`
-/// (a tile's records and bodies fit in L2), and both the order of the tiles and the order
-/// within each tile are drawn at random: 26 ns at 1e5 contacts and 30 ns at 3.4e5
-/// (benchmarks/README.md). Every contact still meets a random set of neighbours before and
-/// after it, which is what the scramble is for.
+/// The random order of a shuffled sweep, local in memory. A plain permutation of a large
+/// problem sends every contact to two random bodies, a cache miss each once the velocities
+/// outgrow the cache; body order alone serializes the sweep instead (consecutive contacts share
+/// body a, so each waits for the previous velocity update). So the contacts are sorted by body
+/// (counting sort, O(n + N)), cut into tiles of `shuffle_tile` (a tile's records and bodies fit
+/// in L2), and both the order of the tiles and the order within each tile are drawn at random
+/// (benchmarks/README.md, "tiled shuffle"). Every contact still meets a random set of
+/// neighbours before and after it, which is what the scramble is for.
 template <class Item> class tiled_shuffle {
  public:
   /// Draws the order of `items`; `body(item)` is its body slot, below `body_count`. Up to

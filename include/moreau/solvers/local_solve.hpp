@@ -200,8 +200,8 @@ inline void alart_curnier_newton(const Eigen::Matrix3d& w, const Eigen::Vector3d
       return;
     }
     ++result.iterations;
-    // 3×3 Newton step by the adjugate (closed form, no pivoting; with the Jacobian reuse below
-    // the FCLIB solves run 1.5–1.9× faster than with Eigen's PartialPivLU, benchmarks/README.md).
+    // 3×3 Newton step by the adjugate: closed form, no pivoting, and with the Jacobian reuse
+    // below cheaper than an LU (benchmarks/README.md, "local solve").
     // Φ and its Jacobian are dimensionless-scaled (ρ W ~ 1): a tiny determinant is singular.
     const Eigen::Vector3d c0 = jacobian.col(1).cross(jacobian.col(2));
     const Eigen::Vector3d c1 = jacobian.col(2).cross(jacobian.col(0));

@@ -235,7 +235,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
 
  private:
   template <bool Relaxed, class Record, class T>
-  static void sweep_once(const contact::contact_problem<Record>& problem, T omega) {
+  MOREAU_FORCE_INLINE static void sweep_once(const contact::contact_problem<Record>& problem, T omega) {
     using impulse = typename Record::impulse_type;
     for (Record& c : problem.contacts) {
       // An unloaded contact that is not closing stays unloaded: at p_old = 0 the one-contact

@@ -33,3 +33,43 @@ TEST_CASE("world::local_problem is the problem the matrix-free NLGS solved", "[s
     CHECK(d(2, 2) == Approx(d(1, 1)).epsilon(1e-12));
   }
 }
+
+// The same for a world with polyhedra: W has general 3×3 blocks (levers off the normal, full
+// inertia), its diagonal blocks are the records' W_αα, and the natural-map error of the
+// exported problem at the world's impulses is the one the matrix-free solver measured.
+TEST_CASE("world::local_problem with polyhedra is the problem the matrix-free NLGS solved", "[scene][fclib][polyhedra]") {
+  struct grains : defaults<double> {
+    using shapes = shape_set<moreau::shapes::sphere<double>, moreau::shapes::convex_polyhedron<double>>;
+  };
+  world<grains> w{{.contact_law = {.friction = 0.4},
+                   .solver = {.tolerance = 1e-6, .sweeps_per_check = 5, .max_checks = 2000}}};
+  const auto m = w.add_material({.density = 2500});
+  w.add(boundaries::plane<double>{}, m);
+  split_mix64 rng(4);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const rigid_body_state<double> s{.position = {2.2e-3 * i, 2.2e-3 * j, 1.2e-3 + 2.2e-3 * k}, .material = m};
+        if ((i + j + k) % 3 == 0)
+          w.add_body(moreau::shapes::sphere<double>{0.9e-3}, s);
+        else
+          w.add_body(moreau::shapes::random_grain<double>({.equivalent_diameter = 2e-3}, rng()), s);
+      }
+  for (int k = 0; k < 400; ++k) w.step(1e-4);
+  const auto& rep = w.last_report();
+  REQUIRE(rep.contacts > 20);
+  const solvers::local_problem p = w.local_problem();
+  const Eigen::VectorXd r = w.impulses();
+  CHECK(p.contact_count() == rep.contacts);
+  CHECK(solvers::natural_map_error(p, r) == Approx(rep.solver.measures.natural_map_error).epsilon(1e-8).margin(1e-14));
+  const Eigen::MatrixXd W = Eigen::MatrixXd(p.delassus.to_sparse());
+  CHECK((W - W.transpose()).norm() <= 1e-12 * W.norm());
+  CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(W).eigenvalues().minCoeff() >= -1e-12 * W.norm());
+  int coupled = 0;
+  for (std::size_t k = 0; k < p.contact_count(); ++k) {
+    const Eigen::Matrix3d d = p.delassus.diagonal_block(k);
+    CHECK((d - w.contacts()[k].delassus).norm() <= 1e-12 * d.norm());
+    if (std::abs(d(0, 1)) + std::abs(d(0, 2)) > 1e-6 * d(0, 0)) ++coupled;
+  }
+  CHECK(coupled > 0);  // grains: normal and tangential parts coupled by the levers
+}

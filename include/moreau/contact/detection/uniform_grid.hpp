@@ -149,9 +149,7 @@ class uniform_grid {
       }
       // A bucket lists its bodies in ascending order and i only grows, so its entries j ≤ i
       // are a prefix that a cursor skips once for the whole query, not once per visit: this
-      // halves the entries read. Broad + narrow phase per body on the bench_step layers, before
-      // → after: 977 → 728 ns at 1e3, 1 011 → 676 at 1e4, 1 343 → 901 at 1e5 bodies; the
-      // same pairs in the same order (benchmarks/README.md).
+      // halves the entries read, and yields the same pairs in the same order.
       const auto ii = static_cast<std::uint32_t>(i);
       for (std::size_t v = 0; v < visits; ++v) {
         const std::uint32_t b = visit[v];
@@ -197,11 +195,8 @@ class uniform_grid {
   // What a query reads of one bucket, side by side: its first entry in sorted_ (the next
   // slot's start is its end), the first entry not yet passed by i, and its visit mark. A
   // neighbour cell hashes to a random bucket, and with three separate arrays each of these
-  // was a cache miss of its own; one 12-byte slot makes it one line. 1e5 layer (2^18 slots,
-  // 3.1 MB, past the 2 MB L2; the counting sort's working set, 1 MB before, is why the rebuild
-  // got slower), alternating A/B in one process: query 800–809 → 698–700 ns per
-  // body, rebuild 46 → 61–65; cachegrind L1 read misses of the query −65 %. Same pairs, same
-  // order. cursor and stamp are scratch (mutable: a const query only touches them).
+  // was a cache miss of its own; one 12-byte slot makes it one line (benchmarks/README.md).
+  // cursor and stamp are scratch (mutable: a const query only touches them).
   struct bucket_slot {
     std::uint32_t start = 0;
     std::uint32_t cursor = 0;
