@@ -50,6 +50,7 @@
 #include <moreau/boundaries/plane.hpp>
 #include <moreau/contact/detection/polyhedron_contacts.hpp>
 #include <moreau/contact/detection/sphere_contacts.hpp>
+#include <moreau/contact/contact_set.hpp>
 #include <moreau/contact/laws/material_table.hpp>
 #include <moreau/contact/rigid_contact_problem.hpp>
 #include <moreau/core/config.hpp>
@@ -265,18 +266,8 @@ class world<Config> {
     compact(bodies_.shape_index);
     compact(bodies_.bounding_radius);
     compact(bodies_.inscribed_radius);
-    // Kept bodies keep their relative order, so a pair's (a < b) order never swaps.
-    std::size_t w = 0;
-    for (previous_contact p : previous_) {
-      if (new_slot_[p.a] == removed_slot) continue;
-      p.a = new_slot_[p.a];
-      if (!(p.partner & wall_bit)) {
-        if (new_slot_[p.partner] == removed_slot) continue;
-        p.partner = new_slot_[p.partner];
-      }
-      previous_[w++] = p;
-    }
-    previous_.resize(w);
+    // Kept bodies keep their relative order, so a pair's (a < b) order never flips.
+    memory_.renumber(new_slot_, removed_slot, wall_bit, [](previous_contact&) { MOREAU_ASSERT(false); });
     records_.clear();
     info_.clear();
     return n - kept;
@@ -427,14 +418,14 @@ class world<Config> {
   }
 
  private:
-  // Last step's contact, kept for the warm start: its point in a's body frame and its memory.
-  struct previous_contact {
-    std::uint32_t a;
-    std::uint32_t partner;
+  // What a contact point leaves for the next step: its point in a's body frame and its memory.
+  struct point_memory {
     vec3<scalar> anchor;   // contact point − x_a, in a's body frame at q_m
     vec3<scalar> impulse;  // (n, t, s)
     vec3<scalar> t;        // first tangent, world
   };
+  using contact_memory = contact::contact_set<point_memory>;
+  using previous_contact = typename contact_memory::entry;
   struct detected_point {
     std::uint32_t a;
     std::uint32_t partner;
@@ -671,37 +662,30 @@ class world<Config> {
     }
   }
 
-  // CSR of last step's contacts by body a.
+  // Last step's contacts indexed by body a; none matched yet.
   void index_previous() {
-    const std::size_t n = bodies_.size();
-    previous_start_.assign(n + 2, 0);
-    for (const auto& p : previous_) ++previous_start_[p.a + 2];
-    for (std::size_t i = 2; i < n + 2; ++i) previous_start_[i] += previous_start_[i - 1];
-    previous_sorted_.resize(previous_.size());
-    for (std::uint32_t k = 0; k < previous_.size(); ++k) previous_sorted_[previous_start_[previous_[k].a + 1]++] = k;
-    previous_used_.assign(previous_.size(), false);
+    memory_.index(bodies_.size());
+    previous_used_.assign(memory_.size(), false);
   }
 
   // Last step's point of the same pair nearest to `anchor` (a's body frame), unused so far.
   [[nodiscard]] const previous_contact* find_previous(const detected_point& d, const vec3<scalar>& anchor) {
     std::uint32_t best = std::numeric_limits<std::uint32_t>::max(), same_pair = 0, only = 0;
     scalar best_d2 = std::numeric_limits<scalar>::infinity();
-    for (std::uint32_t k = previous_start_[d.a]; k < previous_start_[d.a + 1]; ++k) {
-      const std::uint32_t idx = previous_sorted_[k];
-      const previous_contact& p = previous_[idx];
-      if (p.partner != d.partner) continue;
+    memory_.for_each_of_body(d.a, [&](std::uint32_t idx, const previous_contact& p) {
+      if (p.partner != d.partner) return;
       ++same_pair;
       only = idx;
-      if (previous_used_[idx]) continue;
-      const scalar d2 = (p.anchor - anchor).squaredNorm();
+      if (previous_used_[idx]) return;
+      const scalar d2 = (p.memory.anchor - anchor).squaredNorm();
       if (d2 < best_d2) best_d2 = d2, best = idx;
-    }
+    });
     if (same_pair == 1 && d.points_in_manifold == 1 && !previous_used_[only]) best = only;
     else if (best == std::numeric_limits<std::uint32_t>::max() ||
              best_d2 > square(scalar(0.3) * bodies_.inscribed_radius[d.a]))
       return nullptr;
     previous_used_[best] = true;
-    return &previous_[best];
+    return &memory_[best];
   }
   static scalar square(scalar x) noexcept { return x * x; }
 
@@ -755,7 +739,7 @@ class world<Config> {
       const vec3<scalar> anchor = predicted_orientation_[a].conjugate() * c.lever_a;
       const previous_contact* prev = find_previous(d, anchor);
       // Keep last step's tangent, re-orthogonalised to the new normal (continuous frame).
-      vec3<scalar> t = prev ? vec3<scalar>(prev->t - prev->t.dot(d.normal) * d.normal) : vec3<scalar>::Zero();
+      vec3<scalar> t = prev ? vec3<scalar>(prev->memory.t - prev->memory.t.dot(d.normal) * d.normal) : vec3<scalar>::Zero();
       const scalar tn = t.norm();
       t = tn > scalar(1e-6) ? vec3<scalar>(t / tn) : math::any_orthogonal_unit(d.normal);
       c.frame.col(0) = d.normal;
@@ -768,7 +752,7 @@ class world<Config> {
       c.isotropic = solvers::detail::is_diagonal_isotropic(c.delassus.template cast<double>());
       c.bias = scalar(bias);
       if constexpr (law::has_friction) c.friction = scalar(law::friction_of(pair)); else c.friction = 0;
-      c.impulse = prev ? vec3<scalar>(warm_scale * prev->impulse) : vec3<scalar>::Zero();
+      c.impulse = prev ? vec3<scalar>(warm_scale * prev->memory.impulse) : vec3<scalar>::Zero();
       records_.push_back(c);
       const scalar size_b = is_wall ? bodies_.inscribed_radius[a] : bodies_.inscribed_radius[b];
       info_.push_back({a, d.partner, d.gap, std::min(bodies_.inscribed_radius[a], size_b), d.point});
@@ -811,11 +795,11 @@ class world<Config> {
   }
 
   void remember_contacts() {
-    previous_.clear();
+    memory_.clear();
     for (std::size_t k = 0; k < records_.size(); ++k) {
       const record_type& c = records_[k];
-      previous_.push_back({info_[k].a, info_[k].partner, predicted_orientation_[c.a].conjugate() * c.lever_a,
-                           c.impulse, c.frame.col(1)});
+      memory_.push_back(
+          {info_[k].a, info_[k].partner, {predicted_orientation_[c.a].conjugate() * c.lever_a, c.impulse, c.frame.col(1)}});
     }
   }
 
@@ -845,10 +829,8 @@ class world<Config> {
   std::vector<vec3<scalar>> velocity_;
   std::vector<vec3<scalar>> spin_;
   std::vector<vec3<scalar>> momentum_;
-  std::vector<previous_contact> previous_;
-  std::vector<std::uint32_t> previous_start_;
-  std::vector<std::uint32_t> previous_sorted_;
-  std::vector<bool> previous_used_;
+  contact_memory memory_;             // last step's contact points, for this step (contact_set.hpp)
+  std::vector<bool> previous_used_;   // memory_ entries matched this step
   std::vector<std::uint32_t> new_slot_;
 };
 

@@ -11,10 +11,9 @@
 //   (NLGS) → update (q = q_m + θΔt v_{i+1}, R = exp(Δt ω_θ) R) → store contacts (memory for
 //   the next step; taken during the solver's last check when its checks visit the contacts).
 //
-// Warm start and persistence: a contact is keyed by (body slot a, partner), the partner
-// being body slot b > a or a wall. Last step's contacts are indexed by a with a counting
-// sort (CSR), so matching is O(contacts). Removing bodies compacts the arrays and renumbers
-// the kept contacts, so the others keep their warm start.
+// Warm start and persistence: contact/contact_set.hpp, keyed by (body slot a, partner), the
+// partner being body slot b > a or a wall; matching is O(contacts). Removing bodies compacts
+// the arrays and renumbers the kept contacts, so the others keep their warm start.
 #pragma once
 
 #include <algorithm>
@@ -33,6 +32,7 @@
 #include <moreau/contact/contact_problem.hpp>
 #include <moreau/contact/compliant_record.hpp>
 #include <moreau/contact/contact_record.hpp>
+#include <moreau/contact/contact_set.hpp>
 #include <moreau/contact/detection/sphere_contacts.hpp>
 #include <moreau/contact/laws/compliant_force.hpp>
 #include <moreau/contact/laws/material_table.hpp>
@@ -98,8 +98,6 @@ template <class Config> class world {
   static constexpr std::uint32_t cylinder_bit = wall_set<scalar>::cylinder_bit;
   // How many contacts ahead the memory in body order is prefetched (a random place in a tile).
   static constexpr std::size_t prefetch_ahead = 8;
-  // The partner of an empty slot of the contact memory; no body or wall has it.
-  static constexpr std::uint32_t no_contact = std::numeric_limits<std::uint32_t>::max();
 
   /// Runtime numbers of a world, SI units (scene/world_definition.hpp).
   using definition = world_definition<Config>;
@@ -380,11 +378,8 @@ template <class Config> class world {
   struct compliant_memory {
     vec3<double> tangential_history;
   };
-  struct previous_contact {
-    std::uint32_t a;
-    std::uint32_t partner;
-    std::conditional_t<is_compliant, compliant_memory, nonsmooth_memory> memory;
-  };
+  using contact_memory = contact::contact_set<std::conditional_t<is_compliant, compliant_memory, nonsmooth_memory>>;
+  using previous_contact = typename contact_memory::entry;
   struct detected_contact {
     std::uint32_t a;
     std::uint32_t partner;
@@ -579,23 +574,7 @@ template <class Config> class world {
   // their bodies, those of removed bodies are dropped, this step's records are stale.
   void renumber_contacts() {
     bodies_changed();
-    std::size_t w = 0;
-    for (std::size_t k = 0; k < previous_.size(); ++k) {
-      previous_contact p = previous_[k];
-      if (p.partner == no_contact) continue;
-      const std::uint32_t a = new_slot_[p.a];
-      if (a == removed_slot) continue;
-      p.a = a;
-      if (!(p.partner & wall_bit)) {
-        const std::uint32_t b = new_slot_[p.partner];
-        if (b == removed_slot) continue;
-        p.partner = b;
-        if (b < a) seen_from_partner(p);  // detection lists a pair as (i, j), i < j
-      }
-      previous_[w++] = p;
-    }
-    previous_.resize(w);
-    previous_by_body_ = false;
+    memory_.renumber(new_slot_, removed_slot, wall_bit, [](previous_contact& p) { seen_from_partner(p); });
     records_.clear();
     info_.clear();
   }
@@ -613,40 +592,13 @@ template <class Config> class world {
     }
   }
 
-  // Last step's contacts by body a: previous_start_[a] .. previous_start_[a+1] indexes
-  // previous_ itself when its memory was laid out in body order (lay_out_memory), else
-  // previous_sorted_, a CSR built here.
-  void index_previous() {
-    const std::size_t n = bodies_.size();
-    if (previous_by_body_) {  // bodies added since have no memory
-      if (previous_start_.size() < n + 1) previous_start_.resize(n + 1, previous_start_.back());
-      return;
-    }
-    previous_start_.assign(n + 2, 0);
-    for (const auto& p : previous_) ++previous_start_[p.a + 2];
-    for (std::size_t i = 2; i < n + 2; ++i) previous_start_[i] += previous_start_[i - 1];
-    previous_sorted_.resize(previous_.size());
-    for (std::uint32_t k = 0; k < previous_.size(); ++k) previous_sorted_[previous_start_[previous_[k].a + 1]++] = k;
-  }
+  // Last step's contacts indexed by body a for this step's lookup (contact/contact_set.hpp).
+  void index_previous() { memory_.index(bodies_.size()); }
 
-  // `rank`: the contact's place among body a's detected contacts of this step, when known. A body
-  // whose contacts persist lists them in the same order at both steps (the grid's query order),
-  // so that entry is tried first: on the bench_step layers it is the contact's own for all but a
-  // handful a step. Where it is not, the scan finds the same entry, so the result is the same.
+  // The memory of contact (a, partner); `rank` its place among a's contacts of this step.
   [[nodiscard]] const previous_contact* find_previous(std::uint32_t a, std::uint32_t partner,
                                                       std::uint32_t rank = 0) const noexcept {
-    if (previous_by_body_) {
-      const std::uint32_t begin = previous_start_[a], end = previous_start_[a + 1];
-      if (begin + rank < end && previous_[begin + rank].partner == partner) return &previous_[begin + rank];
-      for (std::uint32_t k = begin; k < end; ++k)
-        if (previous_[k].partner == partner) return &previous_[k];
-      return nullptr;
-    }
-    for (std::uint32_t k = previous_start_[a]; k < previous_start_[a + 1]; ++k) {
-      const previous_contact& p = previous_[previous_sorted_[k]];
-      if (p.partner == partner) return &p;
-    }
-    return nullptr;
+    return memory_.find(a, partner, rank);
   }
 
   // v_free = D(v) + Δt g into the accumulators, D the drag model's exact one-step update
@@ -717,12 +669,12 @@ template <class Config> class world {
       }
       // The memory is prefetched at the entry find_previous tries first (see there): in a bed at
       // rest that is the contact's own, so the scan that follows it rarely runs.
-      if (previous_by_body_ && i + prefetch_ahead < detected && !previous_.empty()) {
+      if (memory_.laid_out_by_body() && i + prefetch_ahead < detected && !memory_.empty_set()) {
         const std::size_t j = order.empty() ? i + prefetch_ahead : order[i + prefetch_ahead];
         const std::uint32_t a_j = detected_[j].a;
         const std::uint32_t rank_j = body_slot.empty() ? 0 : body_slot[i + prefetch_ahead] - body_start[a_j];
         const previous_contact* next =
-            previous_.data() + std::min<std::size_t>(previous_start_[a_j] + rank_j, previous_.size() - 1);
+            memory_.data() + std::min<std::size_t>(memory_.first_slot(a_j) + rank_j, memory_.size() - 1);
         prefetch_for_read(next);
         prefetch_for_read(reinterpret_cast<const char*>(next) + sizeof(previous_contact) - 1);
       }
@@ -799,16 +751,11 @@ template <class Config> class world {
   void lay_out_memory() {
     if constexpr (solver_type::order::is_shuffled) {
       if (shuffle_contacts_.sorted_by_body()) {
-        previous_.resize(detected_.size());
-        for (const std::uint32_t k : unused_slots_) previous_[k].partner = no_contact;
-        const auto start = shuffle_contacts_.body_start();
-        previous_start_.assign(start.begin(), start.end());
-        previous_by_body_ = true;
+        memory_.lay_out_by_body(shuffle_contacts_.body_start(), detected_.size(), unused_slots_);
         return;
       }
     }
-    previous_.resize(records_.size());
-    previous_by_body_ = false;
+    memory_.lay_out_in_order(records_.size());
   }
 
   // Contact k after the solve, u_n its normal velocity at the end of the step: its
@@ -979,14 +926,14 @@ template <class Config> class world {
   }
 
   void remember_contacts() {
-    previous_.resize(records_.size());
-    previous_by_body_ = false;
+    memory_.lay_out_in_order(records_.size());
     for (std::size_t k = 0; k < records_.size(); ++k) remember_contact(k);
   }
   void remember_contact(std::size_t k) {
-    if (previous_by_body_ && k + prefetch_ahead < memory_slot_.size())
-      prefetch_for_write(previous_.data() + memory_slot_[k + prefetch_ahead]);
-    previous_contact& p = previous_[previous_by_body_ ? memory_slot_[k] : k];
+    const bool by_body = memory_.laid_out_by_body();
+    if (by_body && k + prefetch_ahead < memory_slot_.size())
+      prefetch_for_write(memory_.data() + memory_slot_[k + prefetch_ahead]);
+    previous_contact& p = memory_[by_body ? memory_slot_[k] : k];
     p.a = info_[k].a;
     p.partner = info_[k].partner;
     if constexpr (is_compliant) {
@@ -1019,11 +966,8 @@ template <class Config> class world {
   std::vector<vec3<scalar>> spin_;
   std::vector<vec3<scalar>> free_body_velocity_;  // velocity_ and spin_ before the warm start
   std::vector<vec3<scalar>> free_spin_;
-  std::vector<previous_contact> previous_;
-  std::vector<std::uint32_t> previous_start_;
-  std::vector<std::uint32_t> previous_sorted_;
-  bool previous_by_body_ = false;             // previous_ in body order (lay_out_memory)
-  std::vector<std::uint32_t> memory_slot_;    // record k's slot in previous_ when in body order
+  contact_memory memory_;                     // last step's contacts, for this step (contact_set.hpp)
+  std::vector<std::uint32_t> memory_slot_;    // record k's slot in memory_ when in body order
   std::vector<std::uint32_t> unused_slots_;   // detected contacts the law left out, those slots
   std::vector<std::uint32_t> new_slot_;
 
