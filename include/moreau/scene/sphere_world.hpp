@@ -171,7 +171,6 @@ template <class Config> class world {
     const std::size_t removed = bodies_.compact(keep, new_slot_);
     if (removed == 0) return 0;
     renumber_contacts();
-    bodies_changed();  // an explicit integrator's forces are per slot
     return removed;
   }
 
@@ -202,7 +201,6 @@ template <class Config> class world {
     for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;
     bodies_.permute(order, new_slot_);
     renumber_contacts();
-    bodies_changed();
   }
 
   /// Tell the world that body states were edited through bodies(): explicit integrators then
