@@ -45,6 +45,6 @@ moreau_add_fail_test(config_compliant_with_moreau_jean "an event-capturing integ
 moreau_add_fail_test(config_nonsmooth_with_explicit "an explicit integrator .symplectic_euler, velocity_verlet. needs a compliant contact law")
 moreau_add_fail_test(config_polyhedra_without_rotation "moreau::world: non-spherical shapes must rotate; use moreau::rigid_body")
 
-# scene/polyhedral_world.hpp: what the polyhedral world accepts.
+# scene/world.hpp: what a world with polyhedra accepts.
 moreau_add_fail_test(config_polyhedra_compliant "moreau::world: scenes with polyhedra run with integrators::moreau_jean and a non-smooth law")
 moreau_add_fail_test(config_polyhedra_jacobi "moreau::world: scenes with polyhedra are solved by solvers::nonlinear_gauss_seidel")

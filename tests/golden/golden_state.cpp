@@ -97,7 +97,7 @@ TEST_CASE("golden state: frictionless point masses, Hertz-Mindlin with velocity 
     for (int j = 0; j < 4; ++j)
       for (int k = 0; k < 4; ++k) {
         const vec3<double> x{2.6e-3 * i, 2.6e-3 * j, 1.2e-3 + 2.6e-3 * k};
-        const rigid_body_state<double> s{.position = x, .material = m};
+        const body_state<double> s{.position = x, .material = m};
         if ((i + j + k) % 2 == 0)
           mixed.add_body(shapes::random_grain<double>({.equivalent_diameter = 2e-3}, rng()), s);
         else

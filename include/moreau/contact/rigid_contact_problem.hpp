@@ -9,7 +9,7 @@
 //   an impulse G p on a (−G p on b):  Δv_a = G p/m_a,  Δω_a = J_a⁻¹ (ℓ_a × G p),  Δv_b, Δω_b opposite
 //   W_αα = (1/m_a + 1/m_b) I + Gᵀ([ℓ_a]×ᵀ J_a⁻¹ [ℓ_a]× + [ℓ_b]×ᵀ J_b⁻¹ [ℓ_b]×) G.
 // A sphere pair has ℓ ∥ n, and W_αα = diag(w_n, w_t, w_t): such records are flagged isotropic and
-// take the exact closed form (the sphere world's fast path); the others take the general local
+// take the exact closed form (the sphere-only fast path); the others take the general local
 // solve (solvers/local_solve.hpp, solve_one_contact).
 #pragma once
 
@@ -24,6 +24,7 @@ namespace moreau::contact {
 // 264 bytes for double
 template <std::floating_point T> struct rigid_contact_record {
   static constexpr bool has_tangent = true;  ///< always (n, t, s); μ = 0 for a frictionless law
+  using impulse_type = vec3<T>;
   std::uint32_t a;         ///< body slot of a
   std::uint32_t b;         ///< body slot of b; the static sentinel slot for a wall
   mat3<T> frame;           ///< columns n (from b to a), t, s = n × t [-]

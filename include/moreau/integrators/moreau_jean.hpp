@@ -7,7 +7,7 @@
 // θ = 1/2 integrates a constant force exactly (free fall) and is LMGC90's usual choice.
 //
 // step() is the whole step, stage by stage in the order the data flows; the world offers the
-// stages (scene/world.hpp, scene/polyhedral_world.hpp) and the θ-method kernels below.
+// stages (scene/world.hpp) and the θ-method kernels below.
 #pragma once
 
 #include <cstddef>

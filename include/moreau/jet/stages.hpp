@@ -247,7 +247,7 @@ template <class World> sample_beads add_sample(World& w, const sample_draw& s, s
   for (std::size_t i = 0; i < s.radii.size(); ++i) {
     if (std::isnan(s.deposit.centres[i].x())) continue;
     if constexpr (has_grains<typename World::config>) {
-      const rigid_body_state<double> state{.position = s.deposit.centres[i], .orientation = s.orientations[i],
+      const body_state<double> state{.position = s.deposit.centres[i], .orientation = s.orientations[i],
                                            .material = material};
       if (s.drawn.is_abrasive[i])
         w.add_body(s.grains[i], state);

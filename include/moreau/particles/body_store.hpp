@@ -65,8 +65,9 @@ template <Shape S, Kinematics K> struct body_store {
   }
 
   /// Appends one body; mass properties are the caller's (the world computes them).
-  std::uint32_t push_back(const S& s, const vec3<scalar>& x, const vec3<scalar>& v, const vec3<scalar>& omega,
-                          scalar mass, scalar inertia, std::uint32_t material_index, std::uint64_t identity) {
+  std::uint32_t push_back(const S& s, const vec3<scalar>& x, const quat<scalar>& orientation_0, const vec3<scalar>& v,
+                          const vec3<scalar>& omega, scalar mass, scalar inertia, std::uint32_t material_index,
+                          std::uint64_t identity) {
     shape.push_back(s);
     position.push_back(x);
     velocity.push_back(v);
@@ -74,7 +75,7 @@ template <Shape S, Kinematics K> struct body_store {
     material.push_back(material_index);
     id.push_back(identity);
     if constexpr (has_rotation) {
-      orientation.push_back(quat<scalar>::Identity());
+      orientation.push_back(orientation_0);
       angular_velocity.push_back(omega);
       inverse_inertia.push_back(scalar(1) / inertia);
     }

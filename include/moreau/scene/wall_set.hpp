@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The fixed walls of a world (planes and inner tube walls) with their materials and on/off
 // flags, and the key a contact uses for its wall partner: wall_bit | cylinder_bit? | index.
-// Shared by the sphere and the polyhedral worlds; the narrow phase reads the arrays directly.
+// Used for every shape set; the narrow phase reads the arrays directly.
 #pragma once
 
 #include <cstdint>

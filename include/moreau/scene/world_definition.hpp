@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The runtime numbers of a world (SI units), shared by the sphere and the polyhedral worlds:
+// The runtime numbers of a world (SI units), for every shape set:
 // one field per policy slot, declared in the slots' order so designated initializers read like
 // the config (STYLE.md §5.3), plus the detection margins; and their validation.
 #pragma once

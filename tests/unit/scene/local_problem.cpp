@@ -49,7 +49,7 @@ TEST_CASE("world::local_problem with polyhedra is the problem the matrix-free NL
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k) {
-        const rigid_body_state<double> s{.position = {2.2e-3 * i, 2.2e-3 * j, 1.2e-3 + 2.2e-3 * k}, .material = m};
+        const body_state<double> s{.position = {2.2e-3 * i, 2.2e-3 * j, 1.2e-3 + 2.2e-3 * k}, .material = m};
         if ((i + j + k) % 3 == 0)
           w.add_body(moreau::shapes::sphere<double>{0.9e-3}, s);
         else

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The polyhedral world's bookkeeping: bad input, removal with warm start, material changes,
-// the inner wall of a tube (scene/polyhedral_world.hpp).
+// A world with polyhedra, its bookkeeping: bad input, removal with warm start, material
+// changes, the inner wall of a tube (scene/world.hpp, particles/rigid_body_store.hpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
