@@ -33,7 +33,7 @@ template <class World> void write_vtk(const std::string& path, const World& w) {
   out << "VERTICES " << n << ' ' << 2 * n << '\n';
   for (std::size_t i = 0; i < n; ++i) out << "1 " << i << '\n';
   out << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
-  for (std::size_t i = 0; i < n; ++i) out << b.shape[i].radius << '\n';
+  for (std::size_t i = 0; i < n; ++i) out << w.bounding_radius(i) << '\n';  // a polyhedron's bounding sphere
   out << "SCALARS material int 1\nLOOKUP_TABLE default\n";
   for (std::size_t i = 0; i < n; ++i) out << b.material[i] << '\n';
   out << "VECTORS velocity double\n";

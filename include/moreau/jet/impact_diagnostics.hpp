@@ -130,7 +130,7 @@ class impact_diagnostics {
     for (std::size_t i = 0; i < b.size(); ++i) {
       const vec3<double> x = b.position[i].template cast<double>();
       const vec3<double> v = b.velocity[i].template cast<double>();
-      const double radius = double(b.shape[i].bounding_radius());
+      const double radius = double(w.bounding_radius(i));
       const double r = std::hypot(x.x(), x.y());
       const double above = x.z() - target;  // centre height above the target
       if (above < p_.stagnant_zone_height && v.norm() < p_.stagnant_fraction * v0) {

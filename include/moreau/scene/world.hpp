@@ -349,6 +349,13 @@ template <class Config> class world {
     else
       return (void)slot, false;
   }
+  /// Radius of the smallest ball about the centre of body `slot` that holds it [m].
+  [[nodiscard]] scalar bounding_radius(std::size_t slot) const noexcept {
+    if constexpr (has_polyhedra)
+      return bodies_.bounding_radius[slot];
+    else
+      return bodies_.shape[slot].radius;
+  }
   [[nodiscard]] std::span<const record_type> contacts() const noexcept { return records_; }
   [[nodiscard]] std::span<const info_type> contact_infos() const noexcept { return info_; }
   [[nodiscard]] const step_report& last_report() const noexcept { return report_; }

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// Study points and studies (jet/study.hpp): the seeds of a point run on several threads give the
+// same figures, bit for bit, as one after the other, and each seed is the run run_jet gives it
+// alone; the paper's study is the 18 points of its figures; the command line names what it
+// refuses.
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <moreau/jet.hpp>
+
+using namespace moreau;
+
+namespace {
+// Frictionless point masses without drag on a short column: a cheap, complete jet run.
+struct cheap_jet : defaults<double> {
+  using kinematics = translation_only;
+  using contact_law = contact::frictionless;
+};
+
+jet::jet_parameters short_column() {
+  jet::jet_parameters p;
+  p.column_height = 1.0e-3;
+  p.standoff = 2e-3;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("the seeds of a point give the same figures on 1 and 3 threads, each seed its own run", "[jet][study]") {
+  const jet::jet_parameters p = short_column();
+  const auto one = jet::run_point<cheap_jet>(p, {.seeds = 3, .jobs = 1});
+  const auto three = jet::run_point<cheap_jet>(p, {.seeds = 3, .jobs = 3});
+  REQUIRE(one.runs.size() == 3);
+  REQUIRE(three.runs.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(one.runs[k].parameters.seed == p.seed + k);
+    CHECK(three.runs[k].parameters.seed == p.seed + k);
+    CHECK(one.runs[k].sensor->forces() == three.runs[k].sensor->forces());
+    CHECK(one.ensemble.runs[k].fit.gaussian_radius == three.ensemble.runs[k].fit.gaussian_radius);
+  }
+  CHECK(one.ensemble.pooled.fit.gaussian_radius == three.ensemble.pooled.fit.gaussian_radius);
+  CHECK(one.ensemble.pooled.fit.peak_pressure == three.ensemble.pooled.fit.peak_pressure);
+  // Seed 2 of the point is the run of seed p.seed + 2 alone; the seeds differ from each other.
+  jet::jet_parameters q = p;
+  q.seed = p.seed + 2;
+  CHECK(jet::run_jet<cheap_jet>(q).sensor->forces() == three.runs[2].sensor->forces());
+  CHECK(one.runs[0].sensor->forces() != one.runs[1].sensor->forces());
+}
+
+TEST_CASE("a study runs its points in order on any thread count and writes one CSV row per point", "[jet][study]") {
+  std::vector<jet::jet_parameters> points(2, short_column());
+  points[1].standoff = 4e-3;
+  std::vector<std::size_t> finished;
+  const auto results = jet::run_study<cheap_jet>(points, {.seeds = 1, .jobs = 2},
+                                                 [&](const jet::study_point&, std::size_t done, std::size_t total) {
+                                                   CHECK(total == 2);
+                                                   finished.push_back(done);
+                                                 });
+  REQUIRE(results.size() == 2);
+  CHECK(finished == std::vector<std::size_t>{1, 2});
+  CHECK(results[0].h_mm == Approx(2.0));
+  CHECK(results[1].h_mm == Approx(4.0));
+  std::ostringstream csv;
+  jet::write_study_csv(csv, results);
+  const std::string text = csv.str();
+  CHECK(text.rfind(jet::study_csv_header, 0) == 0);
+  CHECK(std::count(text.begin(), text.end(), '\n') == 3);
+}
+
+TEST_CASE("the paper's study is Cv = 0 over h = 0, 3..10 mm, then h = 10 mm over Cv = 1..5 %", "[jet][study]") {
+  const auto points = jet::paper_study_points({});
+  REQUIRE(points.size() == 18);
+  CHECK(points[0].standoff == 0.0);
+  CHECK(points[1].standoff == Approx(3e-3));
+  CHECK(points[8].standoff == Approx(10e-3));
+  for (std::size_t k = 0; k < 9; ++k) CHECK(points[k].abrasive_volume_ratio == 0.0);
+  for (std::size_t k = 9; k < 18; ++k) CHECK(points[k].standoff == Approx(10e-3));
+  CHECK(points[9].abrasive_volume_ratio == Approx(0.01));
+  CHECK(points[17].abrasive_volume_ratio == Approx(0.05));
+}
+
+TEST_CASE("the jet command line reads every jet flag in its units and names what it refuses", "[jet][study][bad_input]") {
+  using Catch::Matchers::Contains;
+  const auto read = [](std::vector<std::string> args, jet::jet_parameters& p, jet::point_options& o) {
+    std::vector<char*> argv;
+    static std::string program = "test";
+    argv.push_back(program.data());
+    for (auto& a : args) argv.push_back(a.data());
+    for (int i = 1; i < int(argv.size()); ++i)
+      if (!jet::read_jet_flag(int(argv.size()), argv.data(), i, p, o))
+        throw jet::command_line_error(std::string("unknown option '") + argv[std::size_t(i)] + "'");
+  };
+  jet::jet_parameters p;
+  jet::point_options o;
+  read({"--h", "7", "--cv", "2.5", "--column", "3", "--seeds", "4", "--jobs", "2", "--diagnostics", "--seed", "9"}, p, o);
+  CHECK(p.standoff == Approx(7e-3));
+  CHECK(p.abrasive_volume_ratio == Approx(0.025));
+  CHECK(p.column_height == Approx(3e-3));
+  CHECK(p.seed == 9);
+  CHECK(o.seeds == 4);
+  CHECK(o.jobs == 2);
+  CHECK(o.diagnostics);
+  CHECK_THROWS_WITH(read({"--h", "abc"}, p, o), Contains("--h: 'abc' is not a number"));
+  CHECK_THROWS_WITH(read({"--h", "200"}, p, o), Contains("--h: 200 is outside the accepted range [0, 100]"));
+  CHECK_THROWS_WITH(read({"--cv"}, p, o), Contains("--cv needs a value"));
+  CHECK_THROWS_WITH(read({"--seeds", "0"}, p, o), Contains("--seeds: 0 is outside the accepted range"));
+  CHECK_THROWS_WITH(read({"--speed", "3"}, p, o), Contains("unknown option '--speed'"));
+  std::ostringstream help;
+  jet::print_jet_flags(help, {});
+  CHECK_THAT(help.str(), Contains("--h ") && Contains("(default 10)") && Contains("--jobs"));
+}
