@@ -5,8 +5,8 @@
 //    algorithm written out by hand (baseline/sphere_loop.hpp). The two must end in the same
 //    state bit for bit (state hashes); the world's one check a step and the baseline's memory
 //    pass (which the world takes inside that check) are timed and left out of both. The world
-//    still chooses the impact form (IQS or Newton) per contact at run time and the baseline
-//    does not, so the overhead figure includes that branch.
+//    chooses the impact form (IQS or Newton) per contact at run time and the baseline does not:
+//    the overhead figure includes that branch (measured at under 1 %, benchmarks/README.md).
 // 2. drag::none against drag::quadratic with ρ_air = 0 (same physics): identical states.
 // 3. What an unused feature costs: the frictionless, rotation-free, drag-free world against
 //    the default one (friction, rotation) on the same bed, time and sizeof.
