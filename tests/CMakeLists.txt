@@ -56,6 +56,18 @@ moreau_add_catch_binary(physics moreau_physics_tests "physics." 10)
 # golden/: bit-identity guard (state hashes against committed values), Release builds only: the
 # sanitize preset neither builds nor runs it (its tests are unit.* and physics.*).
 moreau_add_catch_binary(golden moreau_golden_tests "golden." 60)
+# restart/: checkpoint, then restart in a new process, against one run (io/checkpoint.hpp).
+add_executable(moreau_restart_run restart/restart_run.cpp)
+target_link_libraries(moreau_restart_run PRIVATE moreau_test_settings)
+foreach(scene_steps spheres:120:60 frictionless:120:60 mixed:120:60 hertz:600:300)
+  string(REPLACE ":" ";" parts ${scene_steps})
+  list(GET parts 0 scene)
+  list(GET parts 1 steps)
+  list(GET parts 2 split)
+  add_test(NAME restart.${scene}
+           COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:moreau_restart_run> -D SCENE=${scene} -D STEPS=${steps}
+                   -D SPLIT=${split} -D DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/restart/run_restart.cmake)
+endforeach()
 # The longest physics tests get a COST of their own (measured seconds): read by ctest after the
 # discovered tests above, since the discovery writes their names only at build time.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)

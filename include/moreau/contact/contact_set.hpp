@@ -24,9 +24,15 @@
 #include <utility>
 #include <vector>
 
+namespace moreau::io {
+struct checkpoint_access;  // io/checkpoint.hpp
+}  // namespace moreau::io
+
 namespace moreau::contact {
 
 template <class Memory> class contact_set {
+  friend struct moreau::io::checkpoint_access;
+
  public:
   /// The partner of an empty slot; no body or wall has it.
   static constexpr std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();

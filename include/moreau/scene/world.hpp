@@ -81,6 +81,10 @@
 
 namespace moreau {
 
+namespace io {
+struct checkpoint_access;  // io/checkpoint.hpp: what a checkpoint reads and writes
+}  // namespace io
+
 namespace detail {
 template <class Config>
 concept holds_polyhedra = contains_v<shapes::convex_polyhedron<typename Config::scalar>, typename Config::shapes>;
@@ -117,6 +121,7 @@ template <std::floating_point T> struct rigid_contact_info {
 
 template <class Config> class world {
   static_assert(detail::check_config<Config>());
+  friend struct io::checkpoint_access;
 
  public:
   using config = Config;

@@ -6,6 +6,7 @@
 #include <moreau/contact/contact_problem.hpp>
 #include <moreau/core/cone.hpp>
 #include <moreau/core/random.hpp>
+#include <moreau/solvers/local_solve.hpp>
 
 using namespace moreau;
 

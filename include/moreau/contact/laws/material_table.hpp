@@ -11,6 +11,10 @@
 #include <moreau/contact/laws/concepts.hpp>
 #include <moreau/core/error.hpp>
 
+namespace moreau::io {
+struct checkpoint_access;  // io/checkpoint.hpp
+}  // namespace moreau::io
+
 namespace moreau::contact {
 
 /// What a body is made of.
@@ -19,6 +23,8 @@ struct material {
 };
 
 template <ContactLaw Law> class material_table {
+  friend struct moreau::io::checkpoint_access;
+
  public:
   using pair_parameters = typename Law::pair_parameters;
 
