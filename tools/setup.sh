@@ -4,9 +4,11 @@
 # everything is present it only checks and prints; otherwise, as root, it runs
 # `apt-get update` and `apt-get install -y` for the missing packages.
 #   cmake (>= 3.25)  g++ (>= 12)  make  libeigen3-dev (3.4)  catch2 (v2.13)
+# Optional extras are named as arguments: `bash tools/setup.sh libhdf5-dev` (FCLIB I/O, the
+# hdf5 presets; .ci/run asks for it when .ci/with-fclib exists).
 set -euo pipefail
 
-packages=(cmake g++ make libeigen3-dev catch2)
+packages=(cmake g++ make libeigen3-dev catch2 "$@")
 
 if ! command -v dpkg >/dev/null 2>&1; then
   echo "setup.sh: dpkg not found; this script knows Debian 12 only." >&2

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -256,5 +258,69 @@ TEST_CASE("FCLIB sparse layouts and global condensation on hand-written files", 
                                        H5Fclose);
   }
   CHECK_THROWS_AS(io::read_fclib(dir / "empty.hdf5"), moreau::error);
+  fs::remove_all(dir);
+}
+
+// Malformed local problems: each refused with what is wrong and the file named.
+TEST_CASE("FCLIB local problems with a bad value or size are refused with the reason", "[io][fclib][bad_input]") {
+  using Catch::Matchers::Contains;
+  const fs::path dir = scratch_dir();
+  const Eigen::MatrixXd w = 2 * Eigen::MatrixXd::Identity(6, 6);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(6, -1, 1);
+  const auto refused = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& mu) {
+    const fs::path path = dir / "malformed.hdf5";
+    write_local_by_hand(path, w.sparseView(), io::detail::sparse_layout::compressed_column, qq, mu);
+    try {
+      (void)io::read_fclib(path);
+    } catch (const moreau::error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(refused(q, Eigen::Vector2d(0.3, -0.1)), Contains("friction") || Contains("mu"));
+  Eigen::VectorXd q_nan = q;
+  q_nan[2] = std::nan("");
+  CHECK_THAT(refused(q_nan, Eigen::Vector2d(0.3, 0.5)), !Contains("accepted"));
+  CHECK_THAT(refused(q.head(5), Eigen::Vector2d(0.3, 0.5)), !Contains("accepted"));
+  CHECK_THAT(refused(q, Eigen::Vector3d(0.3, 0.5, 0.1)), Contains("3n x 3n"));
+  fs::remove_all(dir);
+}
+
+// A real FCLIB file with bytes flipped at random (1 000 cases): the reader either refuses it with
+// moreau::error or returns a problem that passes its own validation; it never crashes or hangs.
+// (HDF5 keeps no checksum of raw data, so a flipped digit of a value can read as another valid
+// problem: what the test rules out is a crash, a hang or an invalid problem handed on.) It found
+// a header that declared 2^60 elements (std::length_error before the check of read_array). At
+// exit HDF5 1.10 prints "infinite loop closing library" after these damaged files; the exit
+// code stays 0.
+TEST_CASE("FCLIB reader on 1 000 randomly corrupted copies of a real file", "[io][fclib][bad_input]") {
+  const fs::path dir = scratch_dir();
+  const fs::path source = fclib_dir / "Box_Stacks-i0122-82-5.hdf5";
+  std::ifstream in(source, std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(good.size() > 10000);
+  split_mix64 rng(23);
+  int refused = 0, read = 0;
+  for (int k = 0; k < 1000; ++k) {
+    std::string bytes = good;
+    const int flips = 1 + int(rng() % 4);
+    for (int f = 0; f < flips; ++f) {
+      const std::size_t at = std::size_t(rng() % bytes.size());
+      bytes[at] = char(bytes[at] ^ char(1 + rng() % 255));
+    }
+    if (k % 10 == 0) bytes.resize(std::size_t(rng() % bytes.size()));  // truncated too
+    const fs::path path = dir / "corrupt.hdf5";
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
+    try {
+      const io::fclib_problem p = io::read_fclib(path);
+      contact::validate(p.problem, "test");
+      ++read;
+    } catch (const moreau::error&) {
+      ++refused;
+    }
+  }
+  UNSCOPED_INFO("refused " << refused << ", read " << read);
+  CHECK(refused + read == 1000);
+  CHECK(refused > 0);
   fs::remove_all(dir);
 }

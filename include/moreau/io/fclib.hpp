@@ -111,8 +111,9 @@ class hdf5_quiet {
 
 /// Context of the file being read or written, for error messages.
 struct hdf5_context {
-  std::string_view where;  ///< API entry point, e.g. "moreau::io::read_fclib"
-  std::string file;        ///< path as given
+  std::string_view where;      ///< API entry point, e.g. "moreau::io::read_fclib"
+  std::string file;            ///< path as given
+  std::uintmax_t file_bytes = 0;  ///< size of the file read (0 when writing: no bound)
 };
 
 /// True when every component of the relative path `name` exists below `location`.
@@ -143,7 +144,14 @@ struct hdf5_context {
 template <class T>
 [[nodiscard]] std::vector<T> read_array(hid_t location, const std::string& name, hid_t type, const hdf5_context& ctx) {
   const hdf5_handle d = open_dataset(location, name, ctx);
-  std::vector<T> values(element_count(d.get()));
+  const std::size_t count = element_count(d.get());
+  // A damaged header can declare any extent: an uncompressed dataset cannot hold more bytes than
+  // the file, and FCLIB files are not compressed (1 024 is left for a chunked, deflated one).
+  const hdf5_handle file_type(H5Dget_type(d.get()), H5Tclose);
+  const std::size_t element_bytes = std::max<std::size_t>(1, file_type.valid() ? H5Tget_size(file_type.get()) : 1);
+  require(ctx.file_bytes == 0 || count / 1024 <= ctx.file_bytes / element_bytes, ctx.where,
+          "FCLIB dataset " + name + " declares more elements than the file can hold (file)", ctx.file);
+  std::vector<T> values(count);
   if (!values.empty())
     require(H5Dread(d.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0, ctx.where,
             "cannot read FCLIB dataset " + name + " (file)", ctx.file);
@@ -374,9 +382,10 @@ inline void write_solution(hid_t location, const std::string& name, const fclib_
 /// Throws moreau::error on a missing or malformed file, inconsistent sizes, a non-SPD M,
 /// spacedim ≠ 3, negative friction or a W_αα with W_nn ≤ 0.
 [[nodiscard]] inline fclib_problem read_fclib(const std::filesystem::path& path) {
-  const detail::hdf5_context ctx{"moreau::io::read_fclib", path.string()};
+  detail::hdf5_context ctx{"moreau::io::read_fclib", path.string()};
   const detail::hdf5_quiet quiet;
   require(std::filesystem::exists(path), ctx.where, "FCLIB file not found", ctx.file);
+  ctx.file_bytes = std::max<std::uintmax_t>(1, std::filesystem::file_size(path));
   const detail::hdf5_handle file(H5Fopen(path.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   require(file.valid(), ctx.where, "not an HDF5 file", ctx.file);
   const hid_t f = file.get();
