@@ -333,6 +333,12 @@ template <class Config> class world {
       step_explicit(dt);
     time_ += double(dt);
     ++step_count_;
+    if (!report_.solver.converged && def_.unconverged == on_unconverged::stop)
+      throw error("moreau::world::step",
+                  "the contact solver stopped at its cap (" + std::to_string(report_.solver.iterations) +
+                      " sweeps) without meeting its tolerance at step " + std::to_string(step_count_) + " (t = " +
+                      detail::to_text(time_) + " s); the world holds that step's last iterate. Error reached",
+                  detail::to_text(report_.solver.error));
     return report_;
   }
 

@@ -12,6 +12,13 @@
 
 namespace moreau {
 
+/// What a step does when its contact solver stops at its iteration cap (solver.max_checks)
+/// without meeting the criterion.
+enum class on_unconverged {
+  continue_with_last_iterate,  ///< the step keeps the last impulses; step_report::solver and the run totals say so
+  stop,                        ///< the step completes, then world::step throws moreau::error naming it
+};
+
 template <class Config> struct world_definition {
   using scalar = typename Config::scalar;
   vec3<scalar> gravity{scalar(0), scalar(0), scalar(-9.81)};          ///< body force per unit mass [m/s²]
@@ -27,6 +34,7 @@ template <class Config> struct world_definition {
   /// contacts in the problem.
   double alert_distance = 0.0;
   double alert_fraction = 0.05;  ///< margin in units of r_min [-]
+  on_unconverged unconverged = on_unconverged::continue_with_last_iterate;  ///< solver at its cap
 
   /// Throws moreau::error naming the first invalid number.
   void validate(std::string_view where) const {
