@@ -111,3 +111,10 @@ TEST_CASE("the jet command line reads every jet flag in its units and names what
   jet::print_jet_flags(help, {});
   CHECK_THAT(help.str(), Contains("--h ") && Contains("(default 10)") && Contains("--jobs"));
 }
+
+TEST_CASE("analysing a flight too short for the footprint to form is refused", "[jet][study][bad_input]") {
+  jet::jet_parameters p = short_column();
+  p.end_time = 2e-6;  // the front reaches the target at h/v0 ≈ 4.5 µs
+  const jet::jet_run run = jet::run_jet<cheap_jet>(p);
+  CHECK_THROWS_WITH(jet::analyze(run), Catch::Matchers::Contains("the run ends before the footprint has formed"));
+}
