@@ -29,3 +29,28 @@ if(MOREAU_BUILD_TESTS AND TARGET custom_jet)
   add_test(NAME example.custom_jet COMMAND custom_jet --column 1.5 --h 3)
   set_tests_properties(example.custom_jet PROPERTIES PASS_REGULAR_EXPRESSION "force_n=[0-9.]+ .*momentum_balance=")
 endif()
+
+# Every example refuses a malformed command line with exit code 2 and the flag or value named
+# (tests/examples/bad_command_line.cmake; docs/bad_input.md).
+if(MOREAU_BUILD_TESTS)
+  function(moreau_bad_command_line name example expect)
+    if(TARGET ${example})
+      add_test(NAME example.bad_command_line.${name}
+               COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:${example}> "-D ARGS=${ARGN}" -D "EXPECT=${expect}"
+                       -P ${PROJECT_SOURCE_DIR}/tests/examples/bad_command_line.cmake)
+    endif()
+  endfunction()
+  moreau_bad_command_line(awj_jet_not_a_number awj_jet "--h: 'abc' is not a number" --h abc)
+  moreau_bad_command_line(awj_jet_out_of_range awj_jet "--cv: 80 is outside the accepted range" --cv 80)
+  moreau_bad_command_line(awj_jet_unknown awj_jet "unknown option '--speed'" --speed 3)
+  moreau_bad_command_line(awj_jet_missing_value awj_jet "--seeds needs a value" --seeds)
+  moreau_bad_command_line(awj_jet_bad_study awj_jet "'fast' is not a known study" --study fast)
+  moreau_bad_command_line(polyhedral_abrasive_vertices polyhedral_abrasive "--vertices: 2 is outside" --vertices 2)
+  moreau_bad_command_line(polyhedral_abrasive_unknown polyhedral_abrasive "unknown option '--grains'" --grains)
+  moreau_bad_command_line(custom_jet_seeds custom_jet "--seeds: 0 is outside" --seeds 0)
+  if(TARGET moreau::hdf5)  # without HDF5 fclib_solve only says so
+    moreau_bad_command_line(fclib_solve_no_file fclib_solve "an FCLIB file is required")
+  endif()
+  moreau_bad_command_line(sphere_pile_not_a_number sphere_pile "beads must be a number" 12x)
+  moreau_bad_command_line(sphere_pile_negative_steps sphere_pile "steps must be a whole number" 10 -5)
+endif()

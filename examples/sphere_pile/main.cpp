@@ -8,16 +8,31 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include <moreau/moreau.hpp>
 
+// argv[k] as a number, or `fallback` when absent; a text that is not a whole number throws.
+double argument(int argc, char** argv, int k, double fallback, const char* name) {
+  if (argc <= k) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(argv[k], &end);
+  moreau::require(end != argv[k] && *end == '\0' && std::isfinite(v), "sphere_pile",
+                  std::string(name) + " must be a number", argv[k]);
+  return v;
+}
+
 int main(int argc, char** argv) {
-  const int beads = argc > 1 ? std::atoi(argv[1]) : 500;
-  const int steps = argc > 2 ? std::atoi(argv[2]) : 400;
-  const double dt = argc > 3 ? std::atof(argv[3]) : 2e-4;
   try {
-    moreau::require(beads > 0, "sphere_pile", "beads must be > 0", beads);
-    moreau::require(steps > 0, "sphere_pile", "steps must be > 0", steps);
+    moreau::require(argc <= 4, "sphere_pile", "usage: sphere_pile [beads=500] [steps=400] [dt=2e-4]; arguments",
+                    argc - 1);
+    const double beads_arg = argument(argc, argv, 1, 500, "beads"), steps_arg = argument(argc, argv, 2, 400, "steps");
+    const double dt = argument(argc, argv, 3, 2e-4, "dt");
+    moreau::require(beads_arg >= 1 && beads_arg <= 1e7 && beads_arg == std::floor(beads_arg), "sphere_pile",
+                    "beads must be a whole number in [1, 1e7]", beads_arg);
+    moreau::require(steps_arg >= 1 && steps_arg <= 1e9 && steps_arg == std::floor(steps_arg), "sphere_pile",
+                    "steps must be a whole number in [1, 1e9]", steps_arg);
+    const int beads = int(beads_arg), steps = int(steps_arg);
     moreau::world<moreau::defaults<double>> w{
         {.contact_law = {.friction = 0.4}, .solver = {.tolerance = 1.666e-4, .sweeps_per_check = 10, .max_checks = 500}}};
     const auto garnet = w.add_material({.density = 4100});
