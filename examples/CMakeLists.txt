@@ -54,3 +54,10 @@ if(MOREAU_BUILD_TESTS)
   moreau_bad_command_line(sphere_pile_not_a_number sphere_pile "beads must be a number" 12x)
   moreau_bad_command_line(sphere_pile_negative_steps sphere_pile "steps must be a whole number" 10 -5)
 endif()
+
+# A long jet run stopped and continued in a new process gives the same result line.
+if(MOREAU_BUILD_TESTS AND TARGET awj_jet)
+  add_test(NAME example.awj_jet_restart
+           COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:awj_jet> -D DIR=${CMAKE_CURRENT_BINARY_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/tests/examples/awj_restart.cmake)
+endif()

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -33,6 +34,7 @@
 #include <type_traits>
 #include <typeinfo>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <moreau/contact/detection/verlet_list.hpp>
@@ -68,11 +70,14 @@ concept plain_bytes = std::is_trivially_destructible_v<T> && !std::is_pointer_v<
 template <class B> struct is_verlet_list : std::false_type {};
 template <class G> struct is_verlet_list<contact::verlet_list<G>> : std::true_type {};
 
-// The payload as it is written: arrays of trivially copyable elements.
+}  // namespace detail
+
+/// The payload as it is written: arrays of plain values (a program adds its own data with it,
+/// see write_checkpoint's `extra`).
 class checkpoint_writer {
  public:
   template <class T> void value(const T& v) { array(std::span<const T>(&v, 1)); }
-  template <plain_bytes T> void array(std::span<const T> a) {
+  template <detail::plain_bytes T> void array(std::span<const T> a) {
     put(std::uint64_t(a.size()));
     put(std::uint32_t(sizeof(T)));
     bytes_.append(reinterpret_cast<const char*>(a.data()), a.size_bytes());
@@ -85,7 +90,8 @@ class checkpoint_writer {
   std::string bytes_;
 };
 
-// The payload as it is read back: each array's count and element size are checked.
+/// The payload as it is read back: each array's count and element size are checked, and a
+/// mismatch throws moreau::error naming the file and the array.
 class checkpoint_reader {
  public:
   checkpoint_reader(std::string_view bytes, std::string path) : bytes_(bytes), path_(std::move(path)) {}
@@ -95,7 +101,7 @@ class checkpoint_reader {
     if (a.size() != 1) fail(std::string(what) + ": one value expected", a.size());
     v = a.front();
   }
-  template <plain_bytes T> void array(const char* what, std::vector<T>& out) {
+  template <detail::plain_bytes T> void array(const char* what, std::vector<T>& out) {
     std::uint64_t count = 0;
     std::uint32_t size = 0;
     get(what, count);
@@ -124,6 +130,7 @@ class checkpoint_reader {
   std::size_t at_ = 0;
 };
 
+namespace detail {
 constexpr char checkpoint_magic[8] = {'M', 'O', 'R', 'E', 'A', 'U', 'C', 'K'};
 constexpr std::uint32_t byte_order_mark = 0x01020304u;
 
@@ -149,8 +156,8 @@ struct checkpoint_access {
     }
   }
 
-  template <class World> static std::string payload(const World& w) {
-    detail::checkpoint_writer out;
+  template <class World> static std::string payload(const World& w, std::string_view extra) {
+    checkpoint_writer out;
     store_arrays<World>([&](const char*, const auto& a) { out.array(a); }, w.bodies_);
     out.value(std::uint64_t(w.materials_.materials_.size()));
     out.array(w.materials_.materials_);
@@ -168,11 +175,13 @@ struct checkpoint_access {
     out.value(std::uint8_t(w.forces_valid_));
     out.value(w.energy_reference_);
     out.value(std::uint8_t(w.energy_reference_set_));
+    out.array(std::span<const char>(extra.data(), extra.size()));
     return out.bytes();
   }
 
-  template <class World> static void restore(World& w, std::string_view bytes, const std::string& path) {
-    detail::checkpoint_reader in(bytes, path);
+  template <class World>
+  static std::string restore(World& w, std::string_view bytes, const std::string& path) {
+    checkpoint_reader in(bytes, path);
     typename World::store_type saved;
     store_arrays<World>([&](const char* what, auto& a) { in.array(what, a); }, saved);
     const std::size_t n = saved.id.size();
@@ -209,6 +218,8 @@ struct checkpoint_access {
     in.value("forces valid", forces_valid);
     in.value("energy reference", energy_reference);
     in.value("energy reference set", energy_set);
+    std::vector<char> extra;
+    in.array("program data", extra);
     in.finish();
     for (const auto& e : entries)
       if (e.partner != std::remove_cvref_t<decltype(w.memory_)>::empty &&
@@ -260,20 +271,24 @@ struct checkpoint_access {
     w.forces_valid_ = forces_valid != 0;
     w.energy_reference_ = energy_reference;
     w.energy_reference_set_ = energy_set != 0;
+    return std::string(extra.begin(), extra.end());
   }
 };
 
-/// Writes the state of `w` to `path` (replaced). O(N + contacts).
-template <class World> void write_checkpoint(const World& w, const std::string& path) {
+/// Writes the state of `w` to `path`, replaced as a whole (written beside it, then renamed), with
+/// `extra`, the program's own data (e.g. a sensor's history), checksummed with the rest.
+/// O(N + contacts).
+template <class World> void write_checkpoint(const World& w, const std::string& path, std::string_view extra = {}) {
   static_assert(!detail::is_verlet_list<typename World::broad_phase_type>::value,
                 "moreau::io::write_checkpoint: a Verlet list carries its pair list from step to step, which a "
                 "checkpoint does not hold; use contact::uniform_grid for runs that restart");
-  const std::string payload = checkpoint_access::payload(w);
+  const std::string payload = checkpoint_access::payload(w, extra);
   const std::string signature = config_signature<typename World::config>();
   fnv1a h;
   h.add_bytes(payload.data(), payload.size());
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  require(bool(out), "moreau::io::write_checkpoint", "cannot open the file for writing", path);
+  const std::string partial = path + ".partial";  // a run killed while writing leaves the last file whole
+  std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+  require(bool(out), "moreau::io::write_checkpoint", "cannot open the file for writing", partial);
   const auto put = [&](const auto& v) { out.write(reinterpret_cast<const char*>(&v), sizeof(v)); };
   out.write(detail::checkpoint_magic, sizeof detail::checkpoint_magic);
   put(checkpoint_version);
@@ -285,14 +300,17 @@ template <class World> void write_checkpoint(const World& w, const std::string& 
   out.write(payload.data(), std::streamsize(payload.size()));
   put(h.value());
   out.close();
-  require(bool(out), "moreau::io::write_checkpoint", "writing the file failed", path);
+  require(bool(out), "moreau::io::write_checkpoint", "writing the file failed", partial);
+  require(std::rename(partial.c_str(), path.c_str()) == 0, "moreau::io::write_checkpoint",
+          "cannot rename the written file to", path);
 }
 
 /// Restores the state written by write_checkpoint into `w`, a world of the same Config built
 /// again as the run built it (see the top of this file). Throws moreau::error, naming the file
 /// and what is wrong, before changing `w` when the file is not a checkpoint of this Config
-/// (truncated, altered, another version, byte order, scalar or Config).
-template <class World> void read_checkpoint(World& w, const std::string& path) {
+/// (truncated, altered, another version, byte order, scalar or Config). Returns the program data
+/// that write_checkpoint was given.
+template <class World> std::string read_checkpoint(World& w, const std::string& path) {
   constexpr std::string_view where = "moreau::io::read_checkpoint";
   std::ifstream in(path, std::ios::binary);
   require(bool(in), where, "cannot open the file", path);
@@ -335,7 +353,7 @@ template <class World> void read_checkpoint(World& w, const std::string& path) {
   fnv1a h;
   h.add_bytes(payload.data(), payload.size());
   if (h.value() != checksum) fail("the checksum does not match: the file was altered or damaged", checksum);
-  checkpoint_access::restore(w, payload, path);
+  return checkpoint_access::restore(w, payload, path);
 }
 
 }  // namespace moreau::io

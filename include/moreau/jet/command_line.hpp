@@ -100,7 +100,7 @@ struct number_flag {
 
 /// Reads the flag at argv[i] if it is a jet flag, with its value (i advances past it): the
 /// numbers of jet_parameters, --seed, --mu-target, --canon-in-flight, --seeds, --jobs,
-/// --diagnostics. Returns false for any other flag.
+/// --diagnostics, --checkpoint-every, --checkpoint, --restart. Returns false for any other flag.
 inline bool read_jet_flag(int argc, char** argv, int& i, jet_parameters& p, point_options& o) {
   const std::string_view flag = argv[i];
   for (const auto& f : jet_number_flags())
@@ -114,6 +114,10 @@ inline bool read_jet_flag(int argc, char** argv, int& i, jet_parameters& p, poin
   else if (flag == "--seeds") o.seeds = static_cast<int>(read_number(flag, flag_value(argc, argv, i), 1, 1000));
   else if (flag == "--jobs") o.jobs = static_cast<unsigned>(read_number(flag, flag_value(argc, argv, i), 1, 256));
   else if (flag == "--diagnostics") o.diagnostics = true;
+  else if (flag == "--checkpoint-every")
+    p.checkpoint_every = static_cast<std::uint64_t>(read_number(flag, flag_value(argc, argv, i), 1, 1e12));
+  else if (flag == "--checkpoint") p.checkpoint_file = flag_value(argc, argv, i);
+  else if (flag == "--restart") p.restart_file = flag_value(argc, argv, i);
   else return false;
   return true;
 }
@@ -139,6 +143,9 @@ inline void print_jet_flags(std::ostream& os, const jet_parameters& d) {
   row("--jobs", "-", "seeds of a point, or points of a study, run in parallel (default: the core count)");
   row("--diagnostics", "",
       "sample the impact: stagnant zone, axial speed and packing on the axis, outflow, jet radius in flight");
+  row("--checkpoint-every", "-", "write the flight's state every N steps to --checkpoint (one seed)");
+  row("--checkpoint", "file", "the checkpoint file (replaced each time; needed with --checkpoint-every)");
+  row("--restart", "file", "prepare the same sample, then continue the flight from this checkpoint, bit for bit");
 }
 
 }  // namespace moreau::jet

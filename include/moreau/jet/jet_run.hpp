@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include <moreau/core/error.hpp>
 #include <moreau/jet/phases.hpp>
@@ -65,6 +66,12 @@ struct jet_parameters {
   double stop_speed_fraction = 0.02;     ///< a bead slower than this × v0 near the target is "stopped" [-]
   double stop_time = 1e-6;               ///< stopped beads are removed after this long [s]
   double end_time = 0.0;                 ///< flight time simulated [s]; 0 = (h + 2.5 H_s)/v0
+  /// Long flights (io/checkpoint.hpp): the world and the sensor's history are written to
+  /// checkpoint_file every checkpoint_every flight steps (0 = never); a run given restart_file
+  /// prepares the same sample again, then continues the flight from that checkpoint, bit for bit.
+  std::string checkpoint_file;
+  std::uint64_t checkpoint_every = 0;  ///< [-]
+  std::string restart_file;
   // Abrasive shape (a Config whose shape set holds polyhedra only)
   grain_shape grains{};                  ///< the garnet grains' hulls (shapes::random_grain)
   // Post-processing
@@ -104,6 +111,8 @@ struct jet_parameters {
               *target_friction);
     require(sink_radius > canon_diameter / 2, where, "sink_radius must exceed the canon radius", sink_radius);
     require(std::isfinite(end_time) && end_time >= 0, where, "end_time must be finite and >= 0", end_time);
+    require(checkpoint_every == 0 || !checkpoint_file.empty(), where,
+            "checkpoint_every needs a checkpoint_file; checkpoint_every", checkpoint_every);
     rings.validate();
   }
 };

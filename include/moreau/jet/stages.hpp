@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -32,6 +33,7 @@
 #include <moreau/core/random.hpp>
 #include <moreau/core/type_list.hpp>
 #include <moreau/drag/quadratic.hpp>
+#include <moreau/io/checkpoint.hpp>
 #include <moreau/jet/jet_run.hpp>
 #include <moreau/jet/phases.hpp>
 #include <moreau/jet/target_sensor.hpp>
@@ -382,6 +384,21 @@ class jet_sinks {
       : sink_radius_(p.sink_radius), stop_speed_(p.stop_speed_fraction * v0), stop_time_(p.stop_time),
         target_zone_(-p.standoff + 3 * r_max) {}
 
+  template <class Writer> void write_state(Writer& out) const {
+    std::vector<std::uint64_t> ids;
+    std::vector<double> since;
+    for (const auto& [id, t] : stopped_since_) ids.push_back(id), since.push_back(t);
+    out.array(ids), out.array(since);
+  }
+  template <class Reader> void read_state(Reader& in) {
+    std::vector<std::uint64_t> ids;
+    std::vector<double> since;
+    in.array("stopped bead ids", ids), in.array("stopped since", since);
+    if (ids.size() != since.size()) in.fail("the stopped beads are inconsistent", ids.size());
+    stopped_since_.clear();
+    for (std::size_t k = 0; k < ids.size(); ++k) stopped_since_.emplace(ids[k], since[k]);
+  }
+
   template <class World> std::size_t apply(World& w) {
     const auto& b = w.bodies();
     const double now = w.time();
@@ -427,6 +444,36 @@ template <class World> double flight_time_step(const World& w, const jet_paramet
 }
 }  // namespace detail
 
+namespace detail {
+// The flight's state beside the world's: the steps done, the beads removed, the run totals,
+// the sensor's history and the stopped beads (io::write_checkpoint's program data).
+template <class World>
+void save_flight(const World& w, const jet_run& run, const jet_sinks& sinks, std::uint64_t steps_done,
+                 const std::string& file) {
+  io::checkpoint_writer out;
+  out.value(steps_done);
+  out.value(std::uint64_t(run.beads_removed));
+  out.value(run.flight);
+  run.sensor->write_state(out);
+  sinks.write_state(out);
+  io::write_checkpoint(w, file, out.bytes());
+}
+// Reads it back into the world at launch and the run; returns the steps done.
+template <class World> std::uint64_t restore_flight(World& w, jet_run& run, jet_sinks& sinks, const std::string& file) {
+  const std::string extra = io::read_checkpoint(w, file);
+  io::checkpoint_reader in(extra, file);
+  std::uint64_t steps_done = 0, removed = 0;
+  in.value("flight steps", steps_done);
+  in.value("beads removed", removed);
+  in.value("flight totals", run.flight);
+  run.sensor->read_state(in);
+  sinks.read_state(in);
+  in.finish();
+  run.beads_removed = std::size_t(removed);
+  return steps_done;
+}
+}  // namespace detail
+
 /// Steps 5–7: floor removed, target in place, every bead at (0, 0, −v0) without spin, then the
 /// flight onto the target, sensed ring by ring; sinks keep the cost bounded. r_min, r_max:
 /// smallest and largest (volume-equivalent) radius.
@@ -460,7 +507,16 @@ void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_
   run.flight.energy_start = w.kinetic_energy() + w.potential_energy();
   const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
   const std::uint64_t progress_every = std::max<std::uint64_t>(1, steps / 50);
-  for (std::uint64_t k = 0; k < steps && w.body_count() > 0; ++k) {
+  constexpr bool can_checkpoint = !io::detail::is_verlet_list<typename World::broad_phase_type>::value;
+  std::uint64_t first = 0;
+  if constexpr (can_checkpoint) {
+    if (!p.restart_file.empty()) first = detail::restore_flight(w, run, sinks, p.restart_file);
+  } else {
+    require(p.checkpoint_every == 0 && p.restart_file.empty(), "moreau::jet::launch_and_fly",
+            "checkpoints need a broad phase without state between steps (contact::uniform_grid); checkpoint_every",
+            p.checkpoint_every);
+  }
+  for (std::uint64_t k = first; k < steps && w.body_count() > 0; ++k) {
     if (k % progress_every == 0) progress(double(k) / double(steps));
     step_report r = w.step(run.time_step);
     const auto t_obs = std::chrono::steady_clock::now();
@@ -469,6 +525,9 @@ void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_
     run.beads_removed += sinks.apply(w);
     r.observer_seconds = detail::seconds_since(t_obs);
     run.flight.add(r);
+    if constexpr (can_checkpoint)
+      if (p.checkpoint_every > 0 && (k + 1) % p.checkpoint_every == 0)
+        detail::save_flight(w, run, sinks, k + 1, p.checkpoint_file);
   }
   progress(1.0);
   run.flight_seconds = detail::seconds_since(t_flight);

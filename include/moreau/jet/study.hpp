@@ -97,6 +97,8 @@ template <class Config = jet_config, class Progress = no_progress, class Observe
 [[nodiscard]] study_point run_point(jet_parameters p, const point_options& o, Progress&& progress = {},
                                     Observer&& observer = {}) {
   require(o.seeds >= 1, "moreau::jet::run_point", "needs at least one seed; seeds", o.seeds);
+  require(o.seeds == 1 || (p.checkpoint_every == 0 && p.restart_file.empty()), "moreau::jet::run_point",
+          "a checkpoint file belongs to one run: checkpoint or restart with one seed; seeds", o.seeds);
   study_point out;
   out.h_mm = p.standoff * 1e3;
   out.cv_percent = p.abrasive_volume_ratio * 100;
@@ -161,6 +163,9 @@ template <class Config = jet_config, class Progress = no_progress, class Observe
 template <class Config = jet_config, class Done>
 [[nodiscard]] std::vector<study_point> run_study(const std::vector<jet_parameters>& points, const point_options& o,
                                                  Done&& done) {
+  for (const auto& p : points)
+    require(p.checkpoint_every == 0 && p.restart_file.empty(), "moreau::jet::run_study",
+            "a study does not checkpoint its points (one file per run); checkpoint_every", p.checkpoint_every);
   std::vector<study_point> results(points.size());
   std::mutex lock;
   std::size_t finished = 0;

@@ -114,6 +114,18 @@ class target_sensor {
     return p;
   }
 
+  /// The history so far, for a checkpoint (io::checkpoint_writer) and back (io::checkpoint_reader).
+  template <class Writer> void write_state(Writer& out) const {
+    out.array(time_), out.array(dt_), out.array(force_), out.array(ring_impulse_), out.array(far_impulse_);
+  }
+  template <class Reader> void read_state(Reader& in) {
+    in.array("sensor times", time_), in.array("sensor steps", dt_), in.array("sensor forces", force_);
+    in.array("sensor ring impulses", ring_impulse_), in.array("sensor far impulses", far_impulse_);
+    if (dt_.size() != time_.size() || force_.size() != time_.size() || far_impulse_.size() != time_.size() ||
+        ring_impulse_.size() != time_.size() * rings_.ring_count())
+      in.fail("the sensor history is inconsistent (steps)", time_.size());
+  }
+
  private:
   wall_handle target_;
   vec3<double> axis_point_;

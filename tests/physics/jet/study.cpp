@@ -5,6 +5,7 @@
 // refuses.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -117,4 +118,27 @@ TEST_CASE("analysing a flight too short for the footprint to form is refused", "
   p.end_time = 2e-6;  // the front reaches the target at h/v0 ≈ 4.5 µs
   const jet::jet_run run = jet::run_jet<cheap_jet>(p);
   CHECK_THROWS_WITH(jet::analyze(run), Catch::Matchers::Contains("the run ends before the footprint has formed"));
+}
+
+TEST_CASE("a jet flight checkpointed and restarted gives the run's sensor history bit for bit", "[jet][study][checkpoint]") {
+  jet::jet_parameters p = short_column();
+  const jet::jet_run whole = jet::run_jet<cheap_jet>(p);
+  const std::size_t steps = whole.sensor->step_count();
+  REQUIRE(steps > 400);
+  jet::jet_parameters first = p;
+  first.checkpoint_file = "moreau_test_jet.ckpt";
+  first.checkpoint_every = 200;
+  const jet::jet_run checkpointed = jet::run_jet<cheap_jet>(first);  // writes at steps 200, 400, ...
+  CHECK(checkpointed.sensor->forces() == whole.sensor->forces());    // writing changes nothing
+  jet::jet_parameters again = p;
+  again.restart_file = first.checkpoint_file;  // the last file written: step 200 × ⌊steps/200⌋
+  const jet::jet_run restarted = jet::run_jet<cheap_jet>(again);
+  std::remove(first.checkpoint_file.c_str());
+  CHECK(restarted.sensor->forces() == whole.sensor->forces());
+  CHECK(restarted.sensor->times() == whole.sensor->times());
+  CHECK(restarted.beads_removed == whole.beads_removed);
+  CHECK(restarted.flight.steps == whole.flight.steps);
+  CHECK(jet::analyze(restarted).fit.gaussian_radius == jet::analyze(whole).fit.gaussian_radius);
+  // A study or an ensemble of seeds refuses a checkpoint file (one file per run).
+  CHECK_THROWS_WITH(jet::run_point<cheap_jet>(first, {.seeds = 2}), Catch::Matchers::Contains("one seed"));
 }

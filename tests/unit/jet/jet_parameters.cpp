@@ -46,6 +46,7 @@ TEST_CASE("each jet parameter rule refuses its bad value and names the field", "
       {"end_time must be finite and >= 0", [](auto& p) { p.end_time = -1; }},
       {"ring_width", [](auto& p) { p.rings.ring_width = 0; }},
       {"max_radius must be >= ring_width", [](auto& p) { p.rings.max_radius = p.rings.ring_width / 2; }},
+      {"checkpoint_every needs a checkpoint_file", [](auto& p) { p.checkpoint_every = 100; }},
   };
   REQUIRE_NOTHROW(jet::jet_parameters{}.validate());
   for (const auto& r : rules) {
@@ -56,7 +57,7 @@ TEST_CASE("each jet parameter rule refuses its bad value and names the field", "
   }
 }
 
-TEST_CASE("phase assignment refuses a Cv out of [0, 1) and beads larger than their sample", "[jet][bad_input]") {
+TEST_CASE("phase assignment refuses a Cv of 1 or more and beads larger than their sample", "[jet][bad_input]") {
   const std::vector<double> radii(10, 1e-4);
   const double bead_volume = 10 * 4.0 / 3.0 * M_PI * 1e-12;
   jet::phase_parameters p;
