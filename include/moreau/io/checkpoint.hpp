@@ -17,7 +17,8 @@
 // sizeof(scalar), the Config's policy signature (u32 length + bytes: the type names of its
 // scalar, shapes, kinematics, law, solver, integrator, drag and broad phase as this compiler
 // names them), u64 payload length, the payload, u64 FNV-1a of the payload. The payload is a
-// sequence of arrays, each u64 count, u32 element size, the elements' bytes, in a fixed order.
+// sequence of arrays, each u64 count, u32 element size, the elements' bytes, in a fixed order;
+// the last holds the program's own data (write_checkpoint's `extra`: the jet's sensor history).
 // A file of another Config, a truncated or altered file: moreau::error naming the file and what
 // is wrong, before the world is touched.
 #pragma once

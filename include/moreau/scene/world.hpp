@@ -934,13 +934,21 @@ template <class Config> class world {
     }
   }
 
-  void assemble(scalar dt) {
-    const std::uint32_t wall_body = static_cast<std::uint32_t>(bodies_.size());
-    const double inv_dt = 1.0 / double(dt);
-    // A persistent force gives an impulse ∝ Δt: rescale the warm start when Δt changes.
-    const scalar warm_scale = last_dt_ > 0 ? dt / last_dt_ : scalar(1);
+  // What an assembly starts from, with no record yet: the static slot of the walls, 1/Δt, and
+  // the warm-start scale (a persistent force gives an impulse ∝ Δt: rescaled when Δt changes).
+  struct assembly_start {
+    std::uint32_t wall_body;
+    double inv_dt;
+    scalar warm_scale;
+  };
+  assembly_start start_assembly(scalar dt) {
     records_.clear();
     info_.clear();
+    return {static_cast<std::uint32_t>(bodies_.size()), 1.0 / double(dt), last_dt_ > 0 ? dt / last_dt_ : scalar(1)};
+  }
+
+  void assemble(scalar dt) {
+    const auto [wall_body, inv_dt, warm_scale] = start_assembly(dt);
     free_velocity_squared_sum_ = 0;
     // Two views of the bodies: `free_view` (the velocities before any impulse) gives q_α, and
     // `problem` (the accumulators) takes each warm-start impulse as its record is made, in
@@ -1207,11 +1215,7 @@ template <class Config> class world {
   }
 
   void rigid_assemble(scalar dt) {
-    const std::uint32_t wall_body = static_cast<std::uint32_t>(bodies_.size());
-    const double inv_dt = 1.0 / double(dt);
-    const scalar warm_scale = last_dt_ > 0 ? dt / last_dt_ : scalar(1);
-    records_.clear();
-    info_.clear();
+    const auto [wall_body, inv_dt, warm_scale] = start_assembly(dt);
     rigid_.free_local.clear();
     for (const detected_point& d : detected_) {
       const bool is_wall = (d.partner & wall_bit) != 0;
