@@ -3,7 +3,7 @@
 // without spheres): full principal inertia, the shape type and index of each body, and the
 // bounding and inscribed radii the broad phase and the step guard read. The world picks it
 // instead of body_store when the shape set says so at compile time (scene/world.hpp). Removal
-// compacts the arrays in order and returns the old→new slot map, as body_store does.
+// compacts the arrays in order and returns each old slot's new one, as body_store does.
 #pragma once
 
 #include <cstddef>
@@ -37,7 +37,7 @@ template <std::floating_point T> struct rigid_body_store {
   [[nodiscard]] bool empty() const noexcept { return position.empty(); }
 
   /// Removes every body for which keep(slot) is false, preserving the order of the others.
-  /// Writes old slot → new slot (or removed_slot) into `new_slot`; O(N).
+  /// new_slot[old] is the body's new slot, or removed_slot; O(N).
   template <class Keep> std::size_t compact(Keep&& keep, std::vector<std::uint32_t>& new_slot) {
     const std::size_t n = size();
     new_slot.assign(n, removed_slot);

@@ -8,15 +8,9 @@
 //                       inscribed radii), manifolds of up to 8 points, general W_αα, Moreau–Jean.
 // A sphere-only world holds no polyhedron array and compiles no polyhedron kernel.
 //
-// One Moreau–Jean step is integrators::moreau_jean::step over implicit_stages below:
-//   predict (state check, step guard, q_m = q + (1−θ)Δt v; polyhedra: R_m by the torque-free
-//   rotation over (1−θ)Δt) → detect (grid over q_m, the narrow phase of each pair of shape types)
-//   → match (contact order, last step's contacts indexed) → free velocity (v + Δt g, drag;
-//   polyhedra: ω_free = J_m⁻¹ L) → assemble (records: W_αα, bias, μ, warm start p, continuous
-//   tangent frame) → solve (NLGS) → update (q = q_m + θΔt v_{i+1}; R = exp(Δt ω_θ) R, or for
-//   polyhedra L⁺ = L + ΔL at R_m and the torque-free rotation over θΔt) → store contacts (memory
-//   for the next step; for spheres taken during the solver's last check when its checks visit
-//   the contacts).
+// One Moreau–Jean step is integrators::moreau_jean::step over implicit_stages below; the stage
+// list, what each does for spheres and for polyhedra, is in docs/architecture.md. Spheres take
+// their contact memory during the solver's last check when its checks visit the contacts.
 //
 // Warm start and persistence: contact/contact_set.hpp, keyed by (body slot a, partner), the
 // partner being body slot b > a or a wall. A sphere pair has one point, matched in O(1) by its

@@ -7,6 +7,22 @@ using namespace moreau;
 
 // The assembled local problem of a step is the one the matrix-free solver solved: its
 // natural-map error at the world's impulses equals the solver's own, and W is symmetric with the records' diagonal (w_n, w_t, w_t).
+namespace {
+// What both tests check of an export: one block per contact, the natural-map error at the
+// world's impulses equal to the one the matrix-free solver measured, and a symmetric W.
+template <class World> solvers::local_problem export_of_solved_step(const World& w) {
+  const auto& rep = w.last_report();
+  REQUIRE(rep.contacts > 20);
+  solvers::local_problem p = w.local_problem();
+  CHECK(p.contact_count() == rep.contacts);
+  CHECK(solvers::natural_map_error(p, w.impulses()) ==
+        Approx(rep.solver.measures.natural_map_error).epsilon(1e-8).margin(1e-14));
+  const Eigen::MatrixXd delassus = Eigen::MatrixXd(p.delassus.to_sparse());
+  CHECK((delassus - delassus.transpose()).norm() <= 1e-12 * delassus.norm());
+  return p;
+}
+}  // namespace
+
 TEST_CASE("world::local_problem is the problem the matrix-free NLGS solved", "[scene][fclib]") {
   world<defaults<double>> w{{.contact_law = {.friction = 0.4},
                              .solver = {.tolerance = 1e-6, .sweeps_per_check = 5, .max_checks = 2000}}};
@@ -17,14 +33,7 @@ TEST_CASE("world::local_problem is the problem the matrix-free NLGS solved", "[s
     w.add_body({0.01}, {.position = {0.05 * rng.uniform(), 0.05 * rng.uniform(), 0.01 + 0.1 * rng.uniform()},
                         .velocity = {0.1 * rng.uniform(), 0, 0}, .material = m});
   for (int k = 0; k < 300; ++k) w.step(1e-3);
-  const auto& rep = w.last_report();
-  REQUIRE(rep.contacts > 20);
-  const solvers::local_problem p = w.local_problem();
-  const Eigen::VectorXd r = w.impulses();
-  CHECK(p.contact_count() == rep.contacts);
-  CHECK(solvers::natural_map_error(p, r) == Approx(rep.solver.measures.natural_map_error).epsilon(1e-8).margin(1e-14));
-  const Eigen::SparseMatrix<double> W = p.delassus.to_sparse();
-  CHECK((Eigen::MatrixXd(W) - Eigen::MatrixXd(W).transpose()).norm() <= 1e-12 * Eigen::MatrixXd(W).norm());
+  const solvers::local_problem p = export_of_solved_step(w);
   for (std::size_t k = 0; k < p.contact_count(); ++k) {
     const Eigen::Matrix3d d = p.delassus.diagonal_block(k);
     CHECK(d(0, 1) == Approx(0).margin(1e-12 * d(0, 0)));
@@ -56,14 +65,8 @@ TEST_CASE("world::local_problem with polyhedra is the problem the matrix-free NL
           w.add_body(moreau::shapes::random_grain<double>({.equivalent_diameter = 2e-3}, rng()), s);
       }
   for (int k = 0; k < 400; ++k) w.step(1e-4);
-  const auto& rep = w.last_report();
-  REQUIRE(rep.contacts > 20);
-  const solvers::local_problem p = w.local_problem();
-  const Eigen::VectorXd r = w.impulses();
-  CHECK(p.contact_count() == rep.contacts);
-  CHECK(solvers::natural_map_error(p, r) == Approx(rep.solver.measures.natural_map_error).epsilon(1e-8).margin(1e-14));
+  const solvers::local_problem p = export_of_solved_step(w);
   const Eigen::MatrixXd W = Eigen::MatrixXd(p.delassus.to_sparse());
-  CHECK((W - W.transpose()).norm() <= 1e-12 * W.norm());
   CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(W).eigenvalues().minCoeff() >= -1e-12 * W.norm());
   int coupled = 0;
   for (std::size_t k = 0; k < p.contact_count(); ++k) {
