@@ -57,7 +57,9 @@ foreach(source ${moreau_bench_sources})
   if(rel MATCHES "^siconos/" AND TARGET moreau_siconos)
     target_link_libraries(${name} PRIVATE moreau_siconos)
   endif()
-  # The shared folder beside the repository (FCLIB problems, scenes), for data-driven benchmarks.
-  target_compile_definitions(${name} PRIVATE MOREAU_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  # The shared folder beside the repository (FCLIB problems, scenes), and our own hard FCLIB
+  # problems, for data-driven benchmarks.
+  target_compile_definitions(${name} PRIVATE MOREAU_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+                                             MOREAU_HARD_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/benchmarks/fclib_problems")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()

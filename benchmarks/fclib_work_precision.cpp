@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
-// Error against work on the FCLIB problems (Acary et al. 2014): block NLGS (stored Delassus,
-// Alart–Curnier local solver) from r = 0 to the Siconos natural-map error (MODEL.md §4.4a)
-// tol = 1e-2 … 1e-8, one line per (file, tol):
-//   case=<file> solver=block_nlgs tol=… error=… iterations=… wall_s=… converged=… check_s=…
-// The error is checked after every sweep (sweeps_per_check = 1), so `iterations` is the exact
-// sweep count; wall_s includes those checks (check_s: their time in the last run).
+// Error against work on FCLIB problems (Acary et al. 2014), every solver from r = 0 to the
+// Siconos natural-map error (MODEL.md §4.4a), one line per (file, solver, tol):
+//   case=<file> solver=<name> tol=… error=… iterations=… admm_iterations=… finished_by=…
+//   wall_s=… converged=…
+// Solvers: block_nlgs (stored W, Alart–Curnier local solver, fixed order), admm (solvers/admm.hpp)
+// and automatic (NLGS, ADMM when NLGS stalls: solvers/automatic.hpp). NLGS checks the error
+// after every sweep (sweeps_per_check = 1), so its `iterations` are exact sweep counts; ADMM
+// checks after every iteration for free (it has u = W z + q anyway). wall_s is the best of
+// `repeats` runs (fewer when one run takes over a second). Caps: 100 000 sweeps or iterations.
 // Usage: fclib_work_precision [folder|file…]
-// (default: MOREAU_SHARED_DIR/fclib). wall_s is the best of `repeats` runs.
+// (default: MOREAU_SHARED_DIR/fclib and MOREAU_HARD_PROBLEMS_DIR, our own hard problems).
 #include <cstdio>
 
 #if defined(MOREAU_HAS_HDF5)
@@ -15,41 +18,76 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <moreau/io/fclib.hpp>
+#include <moreau/solvers/admm.hpp>
+#include <moreau/solvers/automatic.hpp>
 #include <moreau/solvers/block_gauss_seidel.hpp>
 
 #include "common/fclib_inputs.hpp"
 
+namespace {
+
+constexpr int cap = 100000;
+
+template <class Solver> typename Solver::parameters parameters_for(double tol) {
+  typename Solver::parameters params;
+  params.tolerance = tol;
+  if constexpr (std::is_same_v<Solver, moreau::solvers::admm>) {
+    params.max_iterations = cap;
+  } else {
+    params.sweeps_per_check = 1;
+    params.max_checks = cap;
+  }
+  return params;
+}
+
+template <class Solver>
+void run(const std::filesystem::path& file, const moreau::io::fclib_problem& data, const char* name, double tol) {
+  Solver solver;
+  const auto params = parameters_for<Solver>(tol);
+  moreau::solve_report report;
+  double best = 1e300, spent = 0;
+  for (int k = 0; k < 5 && spent < 1.0; ++k) {
+    Eigen::VectorXd r;
+    const auto t0 = std::chrono::steady_clock::now();
+    report = solver.solve(data.problem, r, params);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::min(best, wall);
+    spent += wall;
+    report.error = moreau::solvers::natural_map_error(data.problem, r);  // of the returned iterate
+  }
+  std::printf("case=%s solver=%s tol=%.0e error=%.3e iterations=%d admm_iterations=%d finished_by=%s wall_s=%.6f "
+              "converged=%d\n",
+              file.filename().string().c_str(), name, tol, report.error, report.iterations, report.admm_iterations,
+              moreau::to_text(report.finished_by), best, int(report.converged));
+  std::fflush(stdout);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using solver_type = moreau::solvers::block_gauss_seidel<moreau::solvers::criteria::natural_map,
-                                                          moreau::solvers::order::fixed>;
-  const std::vector<std::filesystem::path> files = moreau::bench::fclib_inputs(argc, argv);
+  using namespace moreau::solvers;
+  std::vector<std::filesystem::path> files = moreau::bench::fclib_inputs(argc, argv);
+#if defined(MOREAU_HARD_PROBLEMS_DIR)
+  if (argc == 1) {
+    char* none[] = {argv[0], const_cast<char*>(MOREAU_HARD_PROBLEMS_DIR)};
+    const auto hard = moreau::bench::fclib_inputs(2, none);
+    files.insert(files.end(), hard.begin(), hard.end());
+  }
+#endif
   if (files.empty()) {
     std::printf("fclib_work_precision: no .hdf5 files given or found\n");
     return 1;
   }
-  constexpr int repeats = 5;
   for (const auto& file : files) {
     const moreau::io::fclib_problem data = moreau::io::read_fclib(file);
-    for (const double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8}) {
-      solver_type solver;
-      solver_type::parameters params;
-      params.tolerance = tol;
-      params.sweeps_per_check = 1;
-      params.max_checks = 100000;
-      moreau::solve_report report;
-      double best = 1e300;
-      for (int k = 0; k < repeats; ++k) {
-        Eigen::VectorXd r;
-        const auto t0 = std::chrono::steady_clock::now();
-        report = solver.solve(data.problem, r, params);
-        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
-      std::printf("case=%s solver=block_nlgs tol=%.0e error=%.3e iterations=%d wall_s=%.6f converged=%d check_s=%.6f\n",
-                  file.filename().string().c_str(), tol, report.error, report.iterations, best, int(report.converged),
-                  report.check_seconds);
+    for (const double tol : {1e-4, 1e-6, 1e-8}) {
+      run<block_gauss_seidel<criteria::natural_map, order::fixed>>(file, data, "block_nlgs", tol);
+      run<admm>(file, data, "admm", tol);
+      run<stored_automatic<>>(file, data, "automatic", tol);
     }
   }
   return 0;

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Moreau against Siconos numerics (4.4, Debian libsiconos-numerics-dev) on the FCLIB problems:
-// the same local problem (W, q, μ) handed to our default assembled solver (block NLGS with the
-// Alart–Curnier local solver, fixed order, error checked every sweep) and to Siconos' fc3d
-// solvers through fc3d_driver, from r = 0, to the same tolerance on the same error.
+// the same local problem (W, q, μ) handed to our assembled solvers (block NLGS with the
+// Alart–Curnier local solver, fixed order, error checked every sweep; ADMM; the automatic
+// policy, NLGS then ADMM when it stalls) and to Siconos' fc3d solvers through fc3d_driver,
+// from r = 0, to the same tolerance on the same error.
 //
 // The error is Siconos' own fc3d_compute_error, called on every solver's final r (ours
 // included), with the norm that Siconos' solvers pass it, ‖q‖; our own natural-map error
@@ -12,9 +13,9 @@
 // set-up inside fc3d_driver (as a user calling it pays), not the conversion of the matrix.
 //
 // One line per (file, tol, solver):
-//   case=<file> tol=… solver=<moreau_block_nlgs|siconos_NAME> iterations=… wall_s=… error=…
-//   moreau_error=… reached=<yes|no>
-// then per (file, tol): `fastest_siconos=NAME wall_s=…  moreau_wall_s=…  speedup=…`.
+//   case=<file> tol=… solver=<moreau_block_nlgs|moreau_admm|moreau_automatic|siconos_NAME>
+//   iterations=… wall_s=… error=… moreau_error=… reached=<yes|no>
+// then per (file, tol): `fastest_siconos=NAME wall_s=…  moreau_automatic_wall_s=…  speedup=…`.
 //
 // Build: cmake --preset bench -D MOREAU_ENABLE_HDF5=ON -D MOREAU_ENABLE_SICONOS=ON
 // Usage: siconos_fclib [folder|file…]   (default: MOREAU_SHARED_DIR/fclib)
@@ -32,9 +33,12 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <moreau/io/fclib.hpp>
+#include <moreau/solvers/admm.hpp>
+#include <moreau/solvers/automatic.hpp>
 #include <moreau/solvers/block_gauss_seidel.hpp>
 
 #include "../common/fclib_inputs.hpp"
@@ -175,9 +179,38 @@ outcome run_siconos(const siconos_problem& problem, const siconos_solver& s, dou
 
 }  // namespace
 
+/// One of our solvers on the problem: prints its line, returns its best wall time.
+template <class Solver>
+double run_ours(const moreau::io::fclib_problem& data, const siconos_problem& problem, const std::string& name,
+                const char* label, double tol, int repeats) {
+  Solver solver;
+  typename Solver::parameters params;
+  params.tolerance = tol;
+  if constexpr (std::is_same_v<Solver, moreau::solvers::admm>) {
+    params.max_iterations = 100000;
+  } else {
+    params.sweeps_per_check = 1;
+    params.max_checks = 100000;
+  }
+  double wall = 1e300;
+  moreau::solve_report report;
+  Eigen::VectorXd r;
+  for (int k = 0; k < repeats; ++k) {
+    r = Eigen::VectorXd();
+    const auto t0 = std::chrono::steady_clock::now();
+    report = solver.solve(data.problem, r, params);
+    wall = std::min(wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const std::vector<double> ours_r(r.data(), r.data() + r.size());
+  const double error = problem.error(ours_r);
+  std::printf("case=%s tol=%.0e solver=%s iterations=%d wall_s=%.6f error=%.3e moreau_error=%.3e reached=%s\n",
+              name.c_str(), tol, label, report.iterations, wall, error, moreau::solvers::natural_map_error(data.problem, r),
+              error <= tol ? "yes" : "no");
+  return error <= tol ? wall : 1e300;
+}
+
 int main(int argc, char** argv) {
-  using ours = moreau::solvers::block_gauss_seidel<moreau::solvers::criteria::natural_map,
-                                                   moreau::solvers::order::fixed>;
+  using namespace moreau::solvers;
   const std::vector<std::filesystem::path> files = moreau::bench::fclib_inputs(argc, argv);
   if (files.empty()) {
     std::printf("siconos_fclib: no .hdf5 files given or found\n");
@@ -203,26 +236,11 @@ int main(int argc, char** argv) {
     const std::string name = file.filename().string();
     for (const double tol : {1e-4, 1e-6}) {
       // Ours, to the same tolerance on our error (max-normalised, never below Siconos' ‖q‖ one).
-      ours solver;
-      ours::parameters params;
-      params.tolerance = tol;
-      params.sweeps_per_check = 1;
-      params.max_checks = 100000;
-      double ours_wall = 1e300;
-      moreau::solve_report report;
-      Eigen::VectorXd r;
-      for (int k = 0; k < repeats; ++k) {
-        r = Eigen::VectorXd();
-        const auto t0 = std::chrono::steady_clock::now();
-        report = solver.solve(data.problem, r, params);
-        ours_wall = std::min(ours_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
-      const std::vector<double> ours_r(r.data(), r.data() + r.size());
-      const double ours_error = problem.error(ours_r);
-      std::printf("case=%s tol=%.0e solver=moreau_block_nlgs iterations=%d wall_s=%.6f error=%.3e moreau_error=%.3e "
-                  "reached=%s\n",
-                  name.c_str(), tol, report.iterations, ours_wall, ours_error, report.error,
-                  ours_error <= tol ? "yes" : "no");
+      // A run that misses tol on Siconos' error counts as not solved (infinite time).
+      run_ours<block_gauss_seidel<criteria::natural_map, order::fixed>>(data, problem, name, "moreau_block_nlgs", tol,
+                                                                         repeats);
+      run_ours<admm>(data, problem, name, "moreau_admm", tol, repeats);
+      const double ours_wall = run_ours<stored_automatic<>>(data, problem, name, "moreau_automatic", tol, repeats);
       double fastest = 1e300;
       const char* fastest_name = "none";
       for (const auto& s : solvers) {
@@ -244,8 +262,9 @@ int main(int argc, char** argv) {
           fastest_name = s.name;
         }
       }
-      std::printf("case=%s tol=%.0e fastest_siconos=%s wall_s=%.6f moreau_wall_s=%.6f speedup=%.2f\n", name.c_str(),
-                  tol, fastest_name, fastest, ours_wall, fastest < 1e300 ? fastest / ours_wall : 0.0);
+      std::printf("case=%s tol=%.0e fastest_siconos=%s wall_s=%.6f moreau_automatic_wall_s=%.6f speedup=%.2f\n",
+                  name.c_str(), tol, fastest_name, fastest, ours_wall,
+                  fastest < 1e300 && ours_wall < 1e300 ? fastest / ours_wall : 0.0);
       std::fflush(stdout);
     }
   }

@@ -4,9 +4,10 @@
 //   u = W r + q;  F_α = r_α − Π_Kμ(r_α − (u_α + μ_α ‖u_T,α‖ e_N));
 //   error = sqrt(Σ_α ‖F_α‖²) / max(‖q‖, ‖r‖, ‖u‖)   (not divided when that max < DBL_EPSILON),
 // Π_Kμ the projection on the Coulomb cone, components (n, t, s) per contact.
-//   fclib_solve FILE [--solver nlgs|nlgs-fixed-point|nlgs-shuffled] [--tol X] [--max-iterations N]
+//   fclib_solve FILE [--solver nlgs|nlgs-fixed-point|nlgs-shuffled|admm|automatic] [--tol X] [--max-iterations N]
 //               [--solution OUT]
-// prints  problem=… contacts=… solver=… tol=… iterations=… wall_s=… error=…
+// prints  problem=… contacts=… solver=… tol=… iterations=… wall_s=… error=… converged=… finished_by=…
+//         admm_iterations=… (finished_by: nlgs or admm, the solver of the returned iterate)
 // --solution writes r, one number per line in FCLIB order, for an independent check.
 // Needs HDF5: configure with -D MOREAU_ENABLE_HDF5=ON (preset `hdf5`).
 #include <cstdio>
@@ -19,13 +20,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <type_traits>
 
 #include <moreau/io/fclib.hpp>
+#include <moreau/solvers/admm.hpp>
+#include <moreau/solvers/automatic.hpp>
 #include <moreau/solvers/block_gauss_seidel.hpp>
 
 namespace {
 [[noreturn]] void fail(const std::string& m) {
-  std::fprintf(stderr, "fclib_solve: %s\nusage: fclib_solve FILE [--solver nlgs|nlgs-fixed-point|nlgs-shuffled] [--tol X] "
+  std::fprintf(stderr, "fclib_solve: %s\nusage: fclib_solve FILE [--solver nlgs|nlgs-fixed-point|nlgs-shuffled|admm|automatic] [--tol X] "
                        "[--max-iterations N] [--solution OUT]\n", m.c_str());
   std::exit(2);
 }
@@ -37,23 +41,33 @@ double number(const std::string& flag, const char* text, double min, double max)
   return v;
 }
 
+template <class Solver> void limit(typename Solver::parameters& params, int max_iterations, moreau::solvers::local_method method) {
+  if constexpr (std::is_same_v<Solver, moreau::solvers::admm>) {
+    params.max_iterations = max_iterations;
+  } else {
+    params.sweeps_per_check = 1;
+    params.max_checks = max_iterations;
+    params.local.method = method;
+  }
+}
+
 template <class Solver>
 int run(const moreau::io::fclib_problem& data, const std::string& file, const std::string& name, double tol,
         int max_iterations, const std::string& solution, moreau::solvers::local_method method) {
   Solver solver;
   typename Solver::parameters params;
   params.tolerance = tol;
-  params.sweeps_per_check = 1;
-  params.max_checks = max_iterations;
-  params.local.method = method;
+  limit<Solver>(params, max_iterations, method);
   Eigen::VectorXd r;
   const auto t0 = std::chrono::steady_clock::now();
   const auto report = solver.solve(data.problem, r, params);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double error = moreau::solvers::natural_map_error(data.problem, r);
-  std::printf("problem=%s contacts=%zu solver=%s tol=%.1e iterations=%d wall_s=%.6f error=%.6e converged=%s\n",
+  std::printf("problem=%s contacts=%zu solver=%s tol=%.1e iterations=%d wall_s=%.6f error=%.6e converged=%s "
+              "finished_by=%s admm_iterations=%d\n",
               std::filesystem::path(file).filename().string().c_str(), data.problem.contact_count(), name.c_str(), tol,
-              report.iterations, wall, error, report.converged ? "yes" : "no");
+              report.iterations, wall, error, report.converged ? "yes" : "no", moreau::to_text(report.finished_by),
+              report.admm_iterations);
   if (!solution.empty()) {
     std::ofstream out(solution);
     if (!out) fail("cannot write " + solution);
@@ -94,7 +108,11 @@ int main(int argc, char** argv) {
     if (solver == "nlgs-shuffled")
       return run<block_gauss_seidel<criteria::natural_map, order::shuffled>>(
           data, file, solver, tol, max_iterations, solution, local_method::alart_curnier_newton);
-    fail("--solver: '" + solver + "' is not one of nlgs, nlgs-fixed-point, nlgs-shuffled");
+    if (solver == "automatic")
+      return run<stored_automatic<>>(data, file, solver, tol, max_iterations, solution, local_method::alart_curnier_newton);
+    if (solver == "admm")
+      return run<admm>(data, file, solver, tol, max_iterations, solution, local_method::alart_curnier_newton);
+    fail("--solver: '" + solver + "' is not one of nlgs, nlgs-fixed-point, nlgs-shuffled, admm, automatic");
   } catch (const moreau::error& e) {
     std::fprintf(stderr, "fclib_solve: %s\n", e.what());
     return 2;

@@ -8,3 +8,4 @@
 #include <moreau/contact/laws.hpp>
 #include <moreau/contact/local_problem.hpp>
 #include <moreau/contact/rigid_contact_problem.hpp>
+#include <moreau/contact/step_assembly.hpp>

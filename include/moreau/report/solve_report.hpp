@@ -19,13 +19,25 @@ struct convergence_measures {
   std::size_t loaded_contacts = 0;  ///< N: contacts with a non-zero reaction
 };
 
+/// The solver family that produced the reported iterate (solvers/automatic.hpp may hand over).
+enum class solver_family : unsigned char {
+  gauss_seidel,  ///< NLGS, matrix-free or on a stored W
+  admm,          ///< ADMM on the De Saxcé form (solvers/admm.hpp)
+};
+
+[[nodiscard]] constexpr const char* to_text(solver_family f) noexcept {
+  return f == solver_family::admm ? "admm" : "nlgs";
+}
+
 struct solve_report {
-  int iterations = 0;        ///< sweeps done
+  int iterations = 0;        ///< sweeps, plus ADMM iterations when ADMM ran
   int checks = 0;            ///< convergence checks done
   bool converged = true;     ///< the criterion held at the last check
   double error = 0;          ///< the criterion's own error measure at the last check (≤ tolerance when converged)
   convergence_measures measures{};  ///< both families at the last check
   double check_seconds = 0;  ///< wall time spent in convergence checks [s]
+  solver_family finished_by = solver_family::gauss_seidel;  ///< who produced the last iterate
+  int admm_iterations = 0;   ///< the ADMM part of `iterations`
 };
 
 }  // namespace moreau

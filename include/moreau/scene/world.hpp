@@ -83,8 +83,10 @@ namespace detail {
 template <class Config>
 concept holds_polyhedra = contains_v<shapes::convex_polyhedron<typename Config::scalar>, typename Config::shapes>;
 
-template <class S> struct is_nlgs : std::false_type {};
-template <class C, class O> struct is_nlgs<solvers::nonlinear_gauss_seidel<C, O>> : std::true_type {};
+/// A solver with a solve for the general rigid-body problem (nonlinear_gauss_seidel, automatic).
+template <class S, class T>
+concept solves_rigid_problems = requires(S& s, const contact::rigid_contact_problem<T>& p,
+                                         const typename S::parameters& prm) { s.solve(p, prm); };
 }  // namespace detail
 
 /// Initial state of a body (SI units).
@@ -141,8 +143,9 @@ template <class Config> class world {
   static_assert(!has_polyhedra || integrator_type::category == integrator_category::event_capturing,
                 "moreau::world: scenes with polyhedra run with integrators::moreau_jean and a non-smooth law in "
                 "this version");
-  static_assert(!has_polyhedra || detail::is_nlgs<solver_type>::value,
-                "moreau::world: scenes with polyhedra are solved by solvers::nonlinear_gauss_seidel<...>");
+  static_assert(!has_polyhedra || detail::solves_rigid_problems<solver_type, scalar>,
+                "moreau::world: scenes with polyhedra are solved by solvers::nonlinear_gauss_seidel<...> or "
+                "solvers::automatic<...>");
   using store_type = std::conditional_t<has_polyhedra, rigid_body_store<scalar>, body_store<sphere_type, kinematics>>;
   static constexpr bool has_rotation = store_type::has_rotation;
   static constexpr bool is_compliant = law::family == law_family::compliant;
