@@ -21,7 +21,11 @@
 
 namespace {
 using namespace moreau;
-struct polyhedra_only : defaults<double> {
+// NLGS alone, as when the committed files were written (named: not solvers::automatic).
+struct spheres_nlgs : defaults<double> {
+  using solver = solvers::nonlinear_gauss_seidel<>;
+};
+struct polyhedra_only : spheres_nlgs {
   using shapes = shape_set<moreau::shapes::convex_polyhedron<double>>;
 };
 
@@ -90,7 +94,7 @@ int main(int argc, char** argv) {
     write(w, out / "Moreau_RockPile-48.hdf5", "Moreau_RockPile", "48 garnet-like polyhedral rocks settling in a box");
   }
   {  // mass ratio 1e3
-    world<defaults<double>> w{{.contact_law = {.friction = 0.3}, .solver = hard_solver}};
+    world<spheres_nlgs> w{{.contact_law = {.friction = 0.3}, .solver = hard_solver}};
     const auto light = w.add_material({.density = 10}), heavy = w.add_material({.density = 10000});
     w.add(boundaries::plane<double>{}, light);
     for (int k = 0; k < 12; ++k)
@@ -101,7 +105,7 @@ int main(int argc, char** argv) {
           "a column of 12 spheres with densities 10 and 10 000 alternating (mass ratio 1e3)");
   }
   {  // spheres in a tight box
-    world<defaults<double>> w{{.contact_law = {.friction = 0.4}, .solver = hard_solver}};
+    world<spheres_nlgs> w{{.contact_law = {.friction = 0.4}, .solver = hard_solver}};
     const auto glass = w.add_material({.density = 2500});
     box_walls(w, 1.1e-3, glass);
     for (int k = 0; k < 30; ++k)

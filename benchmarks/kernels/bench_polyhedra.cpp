@@ -7,11 +7,15 @@
 //
 // Then a pile: N random grains (20 vertices, d = 1 mm, ρ = 4100 kg/m³, μ = 0.4) dropped from
 // a loose lattice into a box 20 d wide (planes), settled by Moreau–Jean at Δt = 5e-5 s
-// (QM/16 1.666e-4); the last 100 steps are timed. One line:
-//   pile bodies=… contacts=… ns_per_body_step=… ns_per_contact_sweep=… sweeps_per_step=…
-//   detection_share=… max_interpenetration=… ke_over_mgd=…
-// Arguments: [vertices] for one pair size only; `pile [N] [steps] [dt]` for the pile only
-// (1000, 1500, 5e-5). max_interpenetration is over the timed steps, relative to the inscribed radius.
+// (QM/16 1.666e-4), once with NLGS (the default) and once with the automatic solver (NLGS, then
+// Newton and ADMM when it stalls); the last 100 steps are timed. One line per solver:
+//   pile solver=… bodies=… contacts=… ns_per_body_step=… ns_per_contact_sweep=… sweeps_per_step=…
+//   detection_share=… max_interpenetration=… ke_over_mgd=… handed_over_steps=… unconverged_steps=…
+//   settle_s=…
+// (sweeps_per_step and ns_per_contact_sweep count NLGS sweeps only; settle_s is the whole run.)
+// Arguments: [vertices] for one pair size only; `pile [N] [steps] [dt] [nlgs|automatic]` for the
+// pile only (1000, 1500, 5e-5, both). max_interpenetration is over the timed steps, relative to
+// the inscribed radius; unconverged and handed-over steps are counted over the whole run.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,14 +40,17 @@ vec3<double> random_unit(moreau::split_mix64& rng) {
   return {rho * std::cos(phi), rho * std::sin(phi), z};
 }
 
-struct pile_config : moreau::defaults<double> {
+struct pile_nlgs_config : moreau::defaults<double> {
   using shapes = moreau::shape_set<moreau::shapes::convex_polyhedron<double>>;
 };
+struct pile_config : pile_nlgs_config {
+  using solver = moreau::solvers::automatic<>;
+};
 
-void pile(std::size_t n, int steps, double dt) {
+template <class Config> void pile(const char* name, std::size_t n, int steps, double dt) {
   constexpr double d = 1e-3;
   constexpr int timed = 100;
-  moreau::world<pile_config> w{{.contact_law = {.friction = 0.4}}};
+  moreau::world<Config> w{{.contact_law = {.friction = 0.4}}};
   const auto m = w.add_material({.density = 4100});
   const double half = 10 * d;
   w.add(moreau::boundaries::plane<double>{.point = {0, 0, 0}, .normal = {0, 0, 1}}, m);
@@ -70,29 +77,42 @@ void pile(std::size_t n, int steps, double dt) {
   double mass = 0;
   for (const double im : w.bodies().inverse_mass) mass += 1 / im;
   double seconds = 0, detection = 0, solve_sweeps = 0, contact_sweeps = 0, contacts = 0, sweeps = 0, penetration = 0;
+  int handed_over = 0, unconverged = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
     const auto& r = w.step(dt);
+    handed_over += r.solver.finished_by != moreau::solver_family::gauss_seidel;
+    unconverged += !r.solver.converged;
     if (k < steps - timed) continue;
     seconds += r.total_seconds();
     detection += r.detection_seconds;
     solve_sweeps += r.solve_seconds - r.solver.check_seconds;
-    contact_sweeps += double(r.contacts) * r.solver.iterations;
+    const int nlgs_sweeps = r.solver.iterations - r.solver.admm_iterations - r.solver.newton_iterations;
+    contact_sweeps += double(r.contacts) * nlgs_sweeps;
     contacts += double(r.contacts) / timed;
-    sweeps += double(r.solver.iterations) / timed;
+    sweeps += double(nlgs_sweeps) / timed;
     penetration = std::max(penetration, r.max_interpenetration);
   }
-  std::printf("pile bodies=%zu dt=%g contacts=%.0f ns_per_body_step=%.0f ns_per_contact_sweep=%.1f sweeps_per_step=%.1f "
-              "detection_share=%.2f max_interpenetration=%.2e ke_over_mgd=%.2e\n",
-              n, dt, contacts, 1e9 * seconds / (double(n) * timed), 1e9 * solve_sweeps / contact_sweeps, sweeps,
-              detection / seconds, penetration, w.kinetic_energy() / (mass * 9.81 * d));
+  const double settle = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("pile solver=%s bodies=%zu dt=%g contacts=%.0f ns_per_body_step=%.0f ns_per_contact_sweep=%.1f "
+              "sweeps_per_step=%.1f detection_share=%.2f max_interpenetration=%.2e ke_over_mgd=%.2e "
+              "handed_over_steps=%d unconverged_steps=%d settle_s=%.2f\n",
+              name, n, dt, contacts, 1e9 * seconds / (double(n) * timed), 1e9 * solve_sweeps / contact_sweeps, sweeps,
+              detection / seconds, penetration, w.kinetic_energy() / (mass * 9.81 * d), handed_over, unconverged, settle);
+  std::fflush(stdout);
+}
+
+void piles(std::size_t n, int steps, double dt, std::string_view which) {
+  if (which != "automatic") pile<pile_nlgs_config>("nlgs", n, steps, dt);
+  if (which != "nlgs") pile<pile_config>("automatic", n, steps, dt);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "pile") {
-    pile(argc > 2 ? std::size_t(std::atol(argv[2])) : 1000, argc > 3 ? std::atoi(argv[3]) : 1500,
-         argc > 4 ? std::atof(argv[4]) : 5e-5);
+    piles(argc > 2 ? std::size_t(std::atol(argv[2])) : 1000, argc > 3 ? std::atoi(argv[3]) : 1500,
+          argc > 4 ? std::atof(argv[4]) : 5e-5, argc > 5 ? argv[5] : "both");
     return 0;
   }
   std::vector<int> sizes{8, 20, 50};
@@ -152,5 +172,5 @@ int main(int argc, char** argv) {
                 contacts ? double(points) / double(contacts) : 0.0);
     std::fflush(stdout);
   }
-  if (argc == 1) pile(1000, 1500, 5e-5);
+  if (argc == 1) piles(1000, 1500, 5e-5, "both");
 }

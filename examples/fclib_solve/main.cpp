@@ -4,7 +4,7 @@
 //   u = W r + q;  F_α = r_α − Π_Kμ(r_α − (u_α + μ_α ‖u_T,α‖ e_N));
 //   error = sqrt(Σ_α ‖F_α‖²) / max(‖q‖, ‖r‖, ‖u‖)   (not divided when that max < DBL_EPSILON),
 // Π_Kμ the projection on the Coulomb cone, components (n, t, s) per contact.
-//   fclib_solve FILE [--solver nlgs|nlgs-fixed-point|nlgs-shuffled|admm|automatic] [--tol X] [--max-iterations N]
+//   fclib_solve FILE [--solver automatic|nlgs|nlgs-fixed-point|nlgs-shuffled|admm] [--tol X] [--max-iterations N]
 //               [--solution OUT]
 // prints  problem=… contacts=… solver=… tol=… iterations=… wall_s=… error=… converged=… finished_by=…
 //         admm_iterations=… (finished_by: nlgs or admm, the solver of the returned iterate)
@@ -29,7 +29,7 @@
 
 namespace {
 [[noreturn]] void fail(const std::string& m) {
-  std::fprintf(stderr, "fclib_solve: %s\nusage: fclib_solve FILE [--solver nlgs|nlgs-fixed-point|nlgs-shuffled|admm|automatic] [--tol X] "
+  std::fprintf(stderr, "fclib_solve: %s\nusage: fclib_solve FILE [--solver automatic|nlgs|nlgs-fixed-point|nlgs-shuffled|admm] [--tol X] "
                        "[--max-iterations N] [--solution OUT]\n", m.c_str());
   std::exit(2);
 }
@@ -80,7 +80,7 @@ int run(const moreau::io::fclib_problem& data, const std::string& file, const st
 
 int main(int argc, char** argv) {
   if (argc < 2) fail("an FCLIB file is required");
-  std::string file, solver = "nlgs", solution;
+  std::string file, solver = "automatic", solution;
   double tol = 1e-6;
   int max_iterations = 10000;
   for (int i = 1; i < argc; ++i) {

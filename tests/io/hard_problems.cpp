@@ -58,7 +58,7 @@ TEST_CASE("block NLGS stalls on the mass-ratio stack where ADMM converges", "[fc
   CHECK(report.error > 1e-4);  // 10 000 sweeps leave it far from solved (measured 3e-3)
 }
 
-TEST_CASE("stored_automatic: NLGS on an easy problem, ADMM on the Kapla tower", "[fclib][admm]") {
+TEST_CASE("stored_automatic: NLGS on an easy problem, a hand-over on the Kapla tower", "[fclib][admm]") {
   {
     const io::fclib_problem data = io::read_fclib(shared_fclib / "LMGC_100_PR_PerioBox-i00361-60-03000.hdf5");
     solvers::stored_automatic<> solver;
@@ -74,7 +74,8 @@ TEST_CASE("stored_automatic: NLGS on an easy problem, ADMM on the Kapla tower", 
     Eigen::VectorXd r;
     const solve_report report = solver.solve(data.problem, r, automatic_to(1e-8));
     CHECK(report.converged);
-    CHECK(report.finished_by == solver_family::admm);
+    CHECK(report.finished_by != solver_family::gauss_seidel);
+    CHECK(report.admm_iterations > 0);  // Newton alone fails on the tower's redundant contacts (measured)
     CHECK(solvers::natural_map_error(data.problem, r) <= 1e-8);
     CHECK(report.iterations < 73231);  // NLGS alone: 73 231 sweeps to 1e-8 (fclib_solve, measured)
   }

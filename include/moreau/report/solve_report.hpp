@@ -23,14 +23,15 @@ struct convergence_measures {
 enum class solver_family : unsigned char {
   gauss_seidel,  ///< NLGS, matrix-free or on a stored W
   admm,          ///< ADMM on the De Saxcé form (solvers/admm.hpp)
+  newton,        ///< semi-smooth Newton on the Alart–Curnier function (solvers/semismooth_newton.hpp)
 };
 
 [[nodiscard]] constexpr const char* to_text(solver_family f) noexcept {
-  return f == solver_family::admm ? "admm" : "nlgs";
+  return f == solver_family::admm ? "admm" : f == solver_family::newton ? "newton" : "nlgs";
 }
 
 struct solve_report {
-  int iterations = 0;        ///< sweeps, plus ADMM iterations when ADMM ran
+  int iterations = 0;        ///< sweeps, plus ADMM and Newton iterations when they ran
   int checks = 0;            ///< convergence checks done
   bool converged = true;     ///< the criterion held at the last check
   double error = 0;          ///< the criterion's own error measure at the last check (≤ tolerance when converged)
@@ -38,6 +39,7 @@ struct solve_report {
   double check_seconds = 0;  ///< wall time spent in convergence checks [s]
   solver_family finished_by = solver_family::gauss_seidel;  ///< who produced the last iterate
   int admm_iterations = 0;   ///< the ADMM part of `iterations`
+  int newton_iterations = 0; ///< the semi-smooth Newton part of `iterations`
 };
 
 }  // namespace moreau

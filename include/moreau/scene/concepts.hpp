@@ -40,7 +40,7 @@ template <class C> consteval bool check_config() {
                 "<moreau/contact/laws/concepts.hpp>");
   static_assert(ContactSolver<typename C::solver>,
                 "moreau::world: Config::solver must model moreau::ContactSolver; use "
-                "moreau::solvers::nonlinear_gauss_seidel<>");
+                "moreau::solvers::automatic<> or moreau::solvers::nonlinear_gauss_seidel<>");
   static_assert(Integrator<typename C::integrator>,
                 "moreau::world: Config::integrator must model moreau::Integrator; use "
                 "moreau::integrators::moreau_jean");

@@ -30,6 +30,7 @@
 #include <moreau/core/error.hpp>
 #include <moreau/report/solve_report.hpp>
 #include <moreau/solvers/delassus_operator.hpp>
+#include <moreau/solvers/local_problem.hpp>
 #include <moreau/solvers/local_solve.hpp>
 
 namespace moreau::solvers {
@@ -62,15 +63,19 @@ class admm {
 
   /// Solves an assembled problem from the warm start `reaction` (size 3n, or empty for r = 0)
   /// and leaves the last iterate z ∈ K_μ there. Throws moreau::error on an invalid problem.
-  solve_report solve(const contact::local_problem& problem, Eigen::VectorXd& reaction, const parameters& params) {
+  /// `accept(z)`, asked every adapt_every iterations, may stop it earlier (natural_map_only).
+  template <class Accept = natural_map_only>
+  solve_report solve(const contact::local_problem& problem, Eigen::VectorXd& reaction, const parameters& params,
+                     Accept&& accept = {}) {
     constexpr std::string_view where = "moreau::solvers::admm::solve";
     contact::validate(problem, where);
     assembled_delassus w(problem);
-    return solve_with(w, reaction, params);
+    return solve_with(w, reaction, params, accept);
   }
 
   /// The same over any Delassus operator (delassus_operator.hpp).
-  template <class Delassus> solve_report solve_with(Delassus& w, Eigen::VectorXd& reaction, const parameters& params) {
+  template <class Delassus, class Accept = natural_map_only>
+  solve_report solve_with(Delassus& w, Eigen::VectorXd& reaction, const parameters& params, Accept&& accept = {}) {
     constexpr std::string_view where = "moreau::solvers::admm::solve";
     validate(params, where);
     const std::size_t n = w.contact_count();
@@ -116,6 +121,7 @@ class admm {
       report.converged = report.error <= params.tolerance;
       ++report.iterations;
       if (!std::isfinite(report.error)) break;
+      if ((it + 1) % params.adapt_every == 0 && !report.converged) report.converged = accept(z_);
       if ((it + 1) % params.adapt_every == 0 && !report.converged) {
         // Both residuals in velocity units: ‖W‖ ‖r − z‖ (L as ‖W‖) against ρ ‖Δz‖ (Boyd et al.
         // 2011, §3.4.1, balances the two; unscaled, a soft W drives ρ the wrong way).

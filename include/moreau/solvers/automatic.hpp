@@ -1,26 +1,32 @@
 // SPDX-License-Identifier: MIT
-// NLGS first, ADMM when NLGS is not going to finish (issue #28). NLGS is the cheapest solver on
-// dense sphere flows but crawls on stiff stacks, mass contrasts and redundant contacts, where
-// ADMM (admm.hpp) converges at a rate set by the spread of W, not by its diagonal dominance.
+// NLGS first, and when NLGS is not going to finish, a hand-over to the two solvers that need W
+// stored (issue #28). NLGS is the cheapest solver on dense sphere flows but crawls on stiff
+// stacks, mass contrasts and redundant contacts.
 //
-//   NLGS in windows of about stall_window_sweeps sweeps (whole blocks of sweeps_per_check);
+//   NLGS in windows of about stall.window_sweeps sweeps (whole blocks of sweeps_per_check);
 //   after each window, the error's rate over it predicts the sweeps still needed to reach the
-//   tolerance: no decrease, or more than stall_horizon_sweeps → stalled:
-//     W stored from the step (contact/step_assembly.hpp, or the given local problem),
-//     ADMM from the current iterate to fallback.tolerance (natural map), kept if it lowered
-//     the natural-map error, then one check; NLGS goes on from there if the criterion still fails.
+//   tolerance: no decrease, or more than stall.horizon_sweeps → stalled, hand over:
+//     W stored from the step (contact/step_assembly.hpp), or the given local problem;
+//     semi-smooth Newton from the current iterate (semismooth_newton.hpp: a few sparse LUs when
+//       the active set is nearly right, as on a mass-ratio stack);
+//     if it misses fallback.tolerance, ADMM from r = 0 (admm.hpp: robust; measured, NLGS's
+//       stalled iterate is a poor start for it: the Kapla tower takes 5 510 iterations from it,
+//       375 cold), then Newton again from ADMM's iterate if ADMM missed it;
+//     the best iterate (natural-map error) replaces NLGS's if it is better.
 // Until a stall the sweeps and checks are exactly NLGS's (the windows cut the same sequence of
 // blocks), so an easy problem gets NLGS's result bit for bit. The report says who finished
-// (solve_report::finished_by) and how many ADMM iterations ran.
+// (solve_report::finished_by) and how many ADMM and Newton iterations ran.
 //
-//   automatic<Criterion, Order>        the world's solver slot (contact_problem, rigid_contact_problem)
-//   stored_automatic<Order>            an assembled local_problem (FCLIB files): block NLGS, natural map
+//   automatic<Criterion, Order>   the world's solver slot (contact_problem, rigid_contact_problem;
+//                                 frictionless records never hand over)
+//   stored_automatic<Order>       an assembled local_problem (FCLIB files): block NLGS, natural map
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -33,6 +39,7 @@
 #include <moreau/solvers/block_gauss_seidel.hpp>
 #include <moreau/solvers/local_problem.hpp>
 #include <moreau/solvers/nonlinear_gauss_seidel.hpp>
+#include <moreau/solvers/semismooth_newton.hpp>
 
 namespace moreau::solvers {
 
@@ -51,14 +58,87 @@ struct stall_rule {
     return std::max(1, window_sweeps / std::max(1, sweeps_per_check));
   }
 
-  /// Whether an error that went from `before` to `now` over `sweeps` sweeps needs more than the
-  /// horizon to reach `tolerance` at the same geometric rate.
-  [[nodiscard]] bool stalled(double before, double now, int sweeps, double tolerance) const noexcept {
-    if (!(now > tolerance)) return false;
-    if (!(before > 0) || !std::isfinite(now) || now >= before) return true;
-    const double sweeps_needed = double(sweeps) * std::log(tolerance / now) / std::log(now / before);
-    return sweeps_needed > double(horizon_sweeps);
+  /// Sweeps an error that went from `before` to `now` over `sweeps` sweeps needs to reach
+  /// `tolerance` at the same geometric rate (0 when there, infinite when it did not decrease).
+  [[nodiscard]] static double predicted_sweeps(double before, double now, int sweeps, double tolerance) noexcept {
+    if (!(now > tolerance)) return 0;
+    if (!(before > 0) || !std::isfinite(now) || now >= before) return std::numeric_limits<double>::infinity();
+    return double(sweeps) * std::log(tolerance / now) / std::log(now / before);
   }
+
+  /// Whether that is beyond the horizon.
+  [[nodiscard]] bool stalled(double before, double now, int sweeps, double tolerance) const noexcept {
+    return predicted_sweeps(before, now, sweeps, tolerance) > double(horizon_sweeps);
+  }
+
+  /// The ADMM iterations a hand-over may spend: about what NLGS would still have needed (an ADMM
+  /// iteration costs about one sweep below max_contacts), at least one window, at most the
+  /// sweeps left under the cap.
+  [[nodiscard]] int budget(double before, double now, int sweeps, double tolerance, int sweeps_left) const noexcept {
+    const double predicted = predicted_sweeps(before, now, sweeps, tolerance);
+    return int(std::clamp(predicted, double(window_sweeps), double(std::max(sweeps_left, window_sweeps))));
+  }
+};
+
+/// The solvers a stalled NLGS hands over to, and their settings.
+struct fallback_parameters {
+  double tolerance = 1e-8;             ///< natural-map error the hand-over aims at (both solvers) [-]
+  /// No hand-over above this many contacts: the sparse factors of W grow faster than n (measured:
+  /// an ADMM iteration costs about one NLGS sweep at 173-356 contacts, 85 at 3 207 in a 3-D sphere
+  /// bed), and NLGS then runs to its cap as it would alone [-]
+  std::size_t max_contacts = 1000;
+  semismooth_newton::parameters newton_settings{};
+  solvers::admm::parameters admm_settings{};
+};
+
+/// The hand-over sequence on a stored problem (see the file header).
+class fallback_solvers {
+ public:
+  static void validate(const fallback_parameters& p, std::string_view where) {
+    require_positive(p.tolerance, where, "fallback tolerance");
+    semismooth_newton::validate(p.newton_settings, where);
+    admm::validate(p.admm_settings, where);
+  }
+
+  /// From `reaction` (NLGS's iterate, natural-map error `error_now`): replaces it by the best
+  /// iterate found if that is better. Each solver stops at p.tolerance or when `accept(r)` holds
+  /// (the caller's own criterion); ADMM runs at most `admm_budget` iterations. The report:
+  /// iterations of each, error and who; finished_by stays gauss_seidel when nothing beat NLGS's
+  /// iterate.
+  template <class Accept = natural_map_only>
+  solve_report run(const contact::local_problem& problem, Eigen::VectorXd& reaction, double error_now,
+                   const fallback_parameters& p, int admm_budget, Accept&& accept = {}) {
+    semismooth_newton::parameters newton_settings = p.newton_settings;
+    admm::parameters admm_settings = p.admm_settings;
+    newton_settings.tolerance = admm_settings.tolerance = p.tolerance;
+    admm_settings.max_iterations = std::max(1, std::min(admm_settings.max_iterations, admm_budget));
+    solve_report out;
+    out.error = error_now;
+    out.converged = false;
+    const auto keep_if_better = [&](const Eigen::VectorXd& candidate, const solve_report& r, solver_family who) {
+      out.iterations += r.iterations;
+      out.admm_iterations += r.admm_iterations;
+      out.newton_iterations += r.newton_iterations;
+      if (!r.converged && !(r.error < out.error)) return;
+      reaction = candidate;
+      out.error = r.error;
+      out.converged = r.converged;
+      out.finished_by = who;
+    };
+    Eigen::VectorXd trial = reaction;
+    keep_if_better(trial, newton_.solve(problem, trial, newton_settings, accept), solver_family::newton);
+    if (out.converged) return out;
+    trial.resize(0);  // cold
+    const solve_report by_admm = admm_.solve(problem, trial, admm_settings, accept);
+    keep_if_better(trial, by_admm, solver_family::admm);
+    if (out.converged || !std::isfinite(by_admm.error)) return out;
+    keep_if_better(trial, newton_.solve(problem, trial, newton_settings, accept), solver_family::newton);
+    return out;
+  }
+
+ private:
+  semismooth_newton newton_{};
+  admm admm_{};
 };
 
 namespace detail {
@@ -79,17 +159,32 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
   using criterion = Criterion;
   using order = Order;
 
-  /// NLGS's parameters (tolerance, sweeps_per_check, max_checks: the caps of the whole solve),
-  /// the hand-over rule and ADMM's.
-  struct parameters : gauss_seidel::parameters {
-    stall_rule stall{};
-    admm::parameters fallback{.tolerance = 1e-8};
+  /// NLGS's parameters under the same names and with the same defaults (so a configuration that
+  /// switches solver keeps its `.solver = {.tolerance = …}`; max_checks caps the whole solve),
+  /// then the hand-over rule and the fallback solvers' settings.
+  struct parameters {
+    using nlgs_parameters = typename gauss_seidel::parameters;
+    double tolerance = nlgs_parameters{}.tolerance;             ///< of the criterion [-]
+    int sweeps_per_check = nlgs_parameters{}.sweeps_per_check;  ///< k [-]
+    int max_checks = nlgs_parameters{}.max_checks;              ///< cap on checks, hand-over included [-]
+    double relaxation = nlgs_parameters{}.relaxation;           ///< ω of NLGS [-]
+    std::uint64_t seed = nlgs_parameters{}.seed;                ///< of the shuffled order [-]
+    bool check_after_first_sweep = nlgs_parameters{}.check_after_first_sweep;  ///< [-]
+    local_solve_settings local{};                               ///< NLGS's local solver [-]
+    stall_rule stall{};                                         ///< when to hand over
+    fallback_parameters fallback{};                             ///< Newton and ADMM
+
+    [[nodiscard]] nlgs_parameters gauss_seidel_parameters() const noexcept {
+      return {.tolerance = tolerance, .sweeps_per_check = sweeps_per_check, .max_checks = max_checks,
+              .relaxation = relaxation, .seed = seed, .check_after_first_sweep = check_after_first_sweep,
+              .local = local};
+    }
   };
 
   static void validate(const parameters& p, std::string_view where) {
-    gauss_seidel::validate(p, where);
+    gauss_seidel::validate(p.gauss_seidel_parameters(), where);
     p.stall.validate(where);
-    admm::validate(p.fallback, where);
+    fallback_solvers::validate(p.fallback, where);
   }
 
   template <class Problem> solve_report solve(const Problem& problem, const parameters& params) {
@@ -117,7 +212,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
   solve_report run(const Problem& problem, const parameters& params, Sweeps&& sweeps, Measure&& measure_now) {
     solve_report total;
     if (problem.size() == 0) return total;
-    typename gauss_seidel::parameters window = params;
+    typename gauss_seidel::parameters window = params.gauss_seidel_parameters();
     const int per_window = params.stall.window_checks(params.sweeps_per_check);
     int checks_left = params.max_checks;
     bool first = true, handed_over = false;
@@ -130,9 +225,13 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
       total.finished_by = solver_family::gauss_seidel;
       checks_left -= w.checks;
       if (w.converged || checks_left <= 0) break;
-      if (!handed_over && before > 0 && params.stall.stalled(before, w.error, w.iterations, params.tolerance)) {
+      if (Problem::record_type::has_tangent && !handed_over && before > 0 &&
+          problem.size() <= params.fallback.max_contacts &&
+          params.stall.stalled(before, w.error, w.iterations, params.tolerance)) {
         handed_over = true;
-        if (hand_over(problem, params, total)) {
+        const int budget =
+            params.stall.budget(before, w.error, w.iterations, params.tolerance, checks_left * params.sweeps_per_check);
+        if (hand_over(problem, params, budget, total)) {
           --checks_left;
           if (gauss_seidel::timed_check(measure_now, params.tolerance, total)) break;
         }
@@ -146,50 +245,63 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
     return total;
   }
 
-  /// ADMM on the step's stored W from the current impulses; applied if it lowered the
-  /// natural-map error. Returns whether it was applied.
-  template <class Problem> bool hand_over(const Problem& problem, const parameters& params, solve_report& total) {
-    using T = typename Problem::scalar;
-    const contact::local_problem stored = contact::step_local_problem(problem, workspace_);
-    Eigen::VectorXd r(Eigen::Index(3 * problem.size()));
-    for (std::size_t k = 0; k < problem.size(); ++k)
-      for (int i = 0; i < 3; ++i) r[Eigen::Index(3 * k) + i] = double(problem.contacts[k].impulse[i]);
-    const double error_before = natural_map_error(stored, r);
-    Eigen::VectorXd solved = r;
-    const solve_report a = admm_.solve(stored, solved, params.fallback);
-    total.iterations += a.iterations;
-    total.admm_iterations += a.iterations;
-    if (!(a.error < error_before)) return false;
-    for (std::size_t k = 0; k < problem.size(); ++k) {
-      auto& c = problem.contacts[k];
-      const vec3<T> next = solved.segment<3>(Eigen::Index(3 * k)).template cast<T>();
-      const vec3<T> dp = next - vec3<T>(c.impulse);
-      c.impulse = next;
-      problem.apply_impulse(c, dp);
+  /// The hand-over on the step's stored W from the current impulses; the accumulators follow
+  /// the impulses it keeps. Returns whether it changed them.
+  using stored_gauss_seidel = block_gauss_seidel<Criterion, solvers::order::fixed>;
+
+  template <class Problem>
+  bool hand_over(const Problem& problem, const parameters& params, int admm_budget, solve_report& total) {
+    if constexpr (!Problem::record_type::has_tangent) {
+      return false;  // frictionless records carry no tangent frame: NLGS only
+    } else {
+      using T = typename Problem::scalar;
+      const contact::local_problem stored = contact::step_local_problem(problem, workspace_);
+      Eigen::VectorXd r(Eigen::Index(3 * problem.size()));
+      for (std::size_t k = 0; k < problem.size(); ++k)
+        for (int i = 0; i < 3; ++i) r[Eigen::Index(3 * k) + i] = double(problem.contacts[k].impulse[i]);
+      // The world's own criterion on the stored problem (LMGC90 norms from local solves).
+      const typename stored_gauss_seidel::parameters measure_settings{.local = params.local};
+      const auto meets_criterion = [&](const Eigen::VectorXd& x) {
+        return Criterion::converged(stored_gauss_seidel{}.measure(stored, x, measure_settings), params.tolerance);
+      };
+      const solve_report f =
+          fallback_.run(stored, r, natural_map_error(stored, r), params.fallback, admm_budget, meets_criterion);
+      total.iterations += f.iterations;
+      total.admm_iterations += f.admm_iterations;
+      total.newton_iterations += f.newton_iterations;
+      if (f.finished_by == solver_family::gauss_seidel) return false;
+      for (std::size_t k = 0; k < problem.size(); ++k) {
+        auto& c = problem.contacts[k];
+        const vec3<T> next = r.segment<3>(Eigen::Index(3 * k)).template cast<T>();
+        const vec3<T> dp = next - vec3<T>(c.impulse);
+        c.impulse = next;
+        problem.apply_impulse(c, dp);
+      }
+      total.finished_by = f.finished_by;
+      return true;
     }
-    total.finished_by = solver_family::admm;
-    return true;
   }
 
   gauss_seidel gauss_seidel_{};
-  admm admm_{};
+  fallback_solvers fallback_{};
   contact::step_assembly_workspace<double> workspace_{};
 };
 
 /// The same policy on a stored local problem: block NLGS (block_gauss_seidel.hpp) with the
-/// natural-map criterion, then ADMM on the same W.
+/// natural-map criterion, then the hand-over on the same W.
 template <class Order = order::fixed> class stored_automatic {
  public:
   using gauss_seidel = block_gauss_seidel<criteria::natural_map, Order>;
 
   struct parameters : gauss_seidel::parameters {
     stall_rule stall{};
-    admm::parameters fallback{};  ///< its tolerance is the solve's: set from `tolerance`
+    fallback_parameters fallback{};  ///< its tolerance is the solve's: set from `tolerance`
   };
 
   static void validate(const parameters& p, std::string_view where) {
     gauss_seidel::validate(p, where);
     p.stall.validate(where);
+    fallback_solvers::validate(p.fallback, where);
   }
 
   solve_report solve(const contact::local_problem& problem, Eigen::VectorXd& reaction, const parameters& params) {
@@ -204,28 +316,35 @@ template <class Order = order::fixed> class stored_automatic {
     const int per_window = params.stall.window_checks(params.sweeps_per_check);
     int checks_left = params.max_checks;
     double before = -1;
+    bool handed_over = false;
     for (std::uint64_t windows = 0; checks_left > 0; ++windows) {
       window.max_checks = std::min(per_window, checks_left);
       window.seed = params.seed + windows;  // a fresh sequence of shuffles per window
       const solve_report w = gauss_seidel_.solve(problem, reaction, window);
       detail::add_window(total, w);
+      total.finished_by = solver_family::gauss_seidel;
       checks_left -= w.checks;
       if (w.converged || checks_left <= 0) break;
-      if (before > 0 && params.stall.stalled(before, w.error, w.iterations, params.tolerance)) {
-        admm::parameters fallback = params.fallback;
+      if (!handed_over && before > 0 && problem.contact_count() <= params.fallback.max_contacts &&
+          params.stall.stalled(before, w.error, w.iterations, params.tolerance)) {
+        handed_over = true;  // once: if it fails, NLGS goes on from the better iterate
+        fallback_parameters fallback = params.fallback;
         fallback.tolerance = params.tolerance;
-        Eigen::VectorXd solved = reaction;
-        const solve_report a = admm_.solve(problem, solved, fallback);
-        total.iterations += a.iterations;
-        total.admm_iterations += a.iterations;
-        if (a.error < w.error) {
-          reaction = solved;
-          total.finished_by = solver_family::admm;
-          total.converged = a.converged;
-          total.error = a.error;
+        const solve_report f = fallback_.run(
+            problem, reaction, w.error, fallback,
+            params.stall.budget(before, w.error, w.iterations, params.tolerance, checks_left * params.sweeps_per_check));
+        total.iterations += f.iterations;
+        total.admm_iterations += f.admm_iterations;
+        total.newton_iterations += f.newton_iterations;
+        if (f.finished_by != solver_family::gauss_seidel) {
+          total.finished_by = f.finished_by;
+          total.converged = f.converged;
+          total.error = f.error;
           total.measures = gauss_seidel_.measure(problem, reaction, params);
+          if (f.converged) break;
         }
-        break;
+        before = -1;
+        continue;
       }
       before = w.error;
     }
@@ -234,7 +353,7 @@ template <class Order = order::fixed> class stored_automatic {
 
  private:
   gauss_seidel gauss_seidel_{};
-  admm admm_{};
+  fallback_solvers fallback_{};
 };
 
 }  // namespace moreau::solvers

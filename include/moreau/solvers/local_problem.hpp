@@ -28,6 +28,12 @@ namespace moreau::solvers {
 using contact::block_sparse_matrix;
 using contact::local_problem;
 
+/// A stored-problem solver's extra stopping test on its iterate r, besides its natural-map
+/// tolerance: the default accepts nothing more (automatic.hpp passes the world's criterion).
+struct natural_map_only {
+  constexpr bool operator()(const Eigen::VectorXd&) const noexcept { return false; }
+};
+
 /// u = W r + q.
 [[nodiscard]] inline Eigen::VectorXd local_velocity(const local_problem& p, const Eigen::VectorXd& reaction) {
   Eigen::VectorXd u = p.delassus * reaction;

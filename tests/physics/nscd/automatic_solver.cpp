@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The world's automatic solver (solvers/automatic.hpp): NLGS until it stalls, then ADMM on the
-// step's W assembled through the step's own kernels (contact/step_assembly.hpp).
+// The world's automatic solver (solvers/automatic.hpp): NLGS until it stalls, then semi-smooth
+// Newton and ADMM on the step's W, assembled through the step's own kernels
+// (contact/step_assembly.hpp).
 #include <catch2/catch.hpp>
 
 #include <moreau/contact/step_assembly.hpp>
@@ -40,6 +41,9 @@ struct polyhedra_assembling : defaults<double> {
 };
 struct spheres_automatic : defaults<double> {
   using solver = solvers::automatic<>;
+};
+struct spheres_nlgs : defaults<double> {
+  using solver = solvers::nonlinear_gauss_seidel<>;
 };
 
 template <class World> void same_problem(const World& w, const solvers::local_problem& stored) {
@@ -94,7 +98,7 @@ TEST_CASE("step_local_problem: polyhedra and spheres, general W_aa, equal world:
 TEST_CASE("automatic: on a sphere pile it is NLGS, bit for bit", "[automatic]") {
   // The pile converges within its first window at every step: no hand-over, and the windows cut
   // NLGS's sequence of sweeps and checks without changing it.
-  world<defaults<double>> nlgs{{.contact_law = {.friction = 0.4}}};
+  world<spheres_nlgs> nlgs{{.contact_law = {.friction = 0.4}}};
   world<spheres_automatic> automatic{{.contact_law = {.friction = 0.4}}};
   test::build_pile(nlgs, 150);
   test::build_pile(automatic, 150);
@@ -115,26 +119,39 @@ TEST_CASE("automatic: on a sphere pile it is NLGS, bit for bit", "[automatic]") 
   }
 }
 
-TEST_CASE("automatic: the mass-ratio stack hands over to ADMM and every step converges", "[automatic]") {
+TEST_CASE("automatic: the mass-ratio stack hands over and every step converges", "[automatic]") {
   // Same caps for both (10 000 sweeps a step, QM/16 1e-4), 200 steps of the column settling.
   // NLGS stops at its cap on 3 of them (measured); the automatic solver converges on all.
   const solvers::nonlinear_gauss_seidel<>::parameters caps{.tolerance = 1e-4, .sweeps_per_check = 10,
                                                            .max_checks = 1000};
-  world<defaults<double>> nlgs{{.contact_law = {.friction = 0.3}, .solver = caps}};
-  solvers::automatic<>::parameters automatic_caps;
-  static_cast<solvers::nonlinear_gauss_seidel<>::parameters&>(automatic_caps) = caps;
+  world<spheres_nlgs> nlgs{{.contact_law = {.friction = 0.3}, .solver = caps}};
+  const solvers::automatic<>::parameters automatic_caps{.tolerance = 1e-4, .sweeps_per_check = 10, .max_checks = 1000};
   world<spheres_automatic> automatic{{.contact_law = {.friction = 0.3}, .solver = automatic_caps}};
   mass_ratio_stack(nlgs);
   mass_ratio_stack(automatic);
-  int nlgs_unconverged = 0, automatic_unconverged = 0, by_admm = 0;
+  int nlgs_unconverged = 0, automatic_unconverged = 0, handed_over = 0;
   for (int k = 0; k < 200; ++k) {
     nlgs.step(1e-4);
     automatic.step(1e-4);
     nlgs_unconverged += !nlgs.last_report().solver.converged;
     automatic_unconverged += !automatic.last_report().solver.converged;
-    by_admm += automatic.last_report().solver.finished_by == solver_family::admm;
+    handed_over += automatic.last_report().solver.finished_by != solver_family::gauss_seidel;
   }
   CHECK(nlgs_unconverged >= 1);
   CHECK(automatic_unconverged == 0);
-  CHECK(by_admm >= 1);
+  CHECK(handed_over >= 1);
+}
+
+TEST_CASE("automatic: bad hand-over settings are refused with the value named", "[automatic]") {
+  solvers::automatic<>::parameters bad;
+  bad.stall.window_sweeps = 0;
+  CHECK_THROWS_WITH(world<spheres_automatic>({.solver = bad}),
+                    Catch::Contains("stall window_sweeps must be >= 1") && Catch::Contains("got 0"));
+  bad = {};
+  bad.fallback.tolerance = 0;
+  CHECK_THROWS_WITH(world<spheres_automatic>({.solver = bad}),
+                    Catch::Contains("fallback tolerance must be finite and > 0") && Catch::Contains("got 0"));
+  bad = {};
+  bad.fallback.admm_settings.power_step = 2;
+  CHECK_THROWS_WITH(world<spheres_automatic>({.solver = bad}), Catch::Contains("ADMM power_step") && Catch::Contains("2"));
 }

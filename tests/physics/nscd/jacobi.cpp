@@ -16,7 +16,7 @@ struct jacobi_config : defaults<double> {
 // Gauss–Seidel needs 5 — and its floor reaction agrees with Gauss–Seidel's (= the weight)
 // within 1 %: the slowest Jacobi mode is the compression of the whole column.
 TEST_CASE("projected Jacobi reaches the Gauss-Seidel solution on a settled pile", "[nscd][solvers]") {
-  world<defaults<double>> gs{{.contact_law = {.friction = 0.4},
+  world<test::nlgs_config> gs{{.contact_law = {.friction = 0.4},
                               .solver = {.tolerance = 1e-3, .sweeps_per_check = 10, .max_checks = 500}}};
   const auto floor = test::build_pile(gs, 300);
   for (int k = 0; k < 500; ++k) gs.step(5e-4);

@@ -13,7 +13,7 @@ using namespace moreau;
 // It also reaches the same floor reaction as ω = 1 on the settled pile (= the weight).
 TEST_CASE("over-relaxed NLGS keeps every impulse in the Coulomb cone", "[nscd][solvers]") {
   const double mu = 0.4;
-  world<defaults<double>> w{{.contact_law = {.friction = mu},
+  world<test::nlgs_config> w{{.contact_law = {.friction = mu},
                              .solver = {.tolerance = 1e-3, .sweeps_per_check = 10, .max_checks = 500, .relaxation = 1.6}}};
   const auto floor = test::build_pile(w, 300);
   double worst_normal = 0, worst_cone = 0, largest = 0;

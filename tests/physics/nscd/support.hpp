@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <moreau/moreau.hpp>
+#include <moreau/solvers/automatic.hpp>
 
 namespace moreau::test {
 
@@ -18,6 +19,16 @@ struct frictionless_config : defaults<double> {
 struct sliding_block_config : defaults<double> {
   using kinematics = translation_only;
   static constexpr bool allow_sliding_without_rolling = true;
+};
+
+/// NLGS alone (the default, named): for tests of Gauss–Seidel's own behaviour.
+struct nlgs_config : defaults<double> {
+  using solver = solvers::nonlinear_gauss_seidel<>;
+};
+
+/// NLGS, then semi-smooth Newton and ADMM on the stored W when it stalls.
+struct automatic_config : defaults<double> {
+  using solver = solvers::automatic<>;
 };
 
 /// Fixed contact order, so small analytic cases are deterministic in the obvious way.

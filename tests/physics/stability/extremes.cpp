@@ -57,13 +57,17 @@ TEST_CASE("no tunnelling at 1000 m/s at the largest step the guard allows", "[st
 // A light bead squeezed between two heavy ones on a floor (mass ratios 1e-6 … 1e6). For
 // ratios within 1e±3 the solver converges at once and the floor carries the total weight. At
 // 1e∓6 a light body between two contacts makes Gauss–Seidel contract by only ~1 − 2·1e-6 per
-// sweep (W of both contacts ≈ 1/m_light, nearly singular together): the first
+// sweep (W of both contacts ≈ 1/m_light, nearly singular together): with NLGS alone the first
 // steps report non-convergence (once per step, in the report), the warm start reaches the
-// weight within 1e-4 after 800 steps, and the overlap creeps to ~0.4 % of r (measured).
+// weight within 1e-4 after 800 steps, and the overlap creeps to ~0.4 % of r (measured). The
+// automatic solver hands those steps over (semi-smooth Newton on the stored W; at 1e-8 it hands
+// over at 1e±3 too): every step converges from the first, and after 50 steps the overlap is
+// 4.2e-6 r (1e-6) and 5.2e-7 r (1e6) where NLGS alone leaves 2.2e-3 r and 2.4e-3 r (measured).
+// The floor reaction is then within 7.4e-4 (1e-6) and 7e-6 (1e6) of the weight: a velocity
+// criterion cannot see an impulse error along W's near-null direction (the light bead squeezed
+// by both contacts), which it allows up to about cond(W) · tol = 1e6 · 1e-8 = 1e-2.
 TEST_CASE("extreme mass ratios: a column heavy-light-heavy carries its weight", "[stability][mass_ratio]") {
-  for (const double ratio : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
-    CAPTURE(ratio);
-    world<defaults<double>> w{{.solver = {.tolerance = 1e-8, .sweeps_per_check = 10, .max_checks = 2000}}};
+  const auto column = [](auto& w, double ratio) {
     const auto heavy = w.add_material({.density = 2500});
     const auto light = w.add_material({.density = 2500 * ratio});
     const auto floor = w.add(boundaries::plane<double>{}, heavy);
@@ -71,16 +75,40 @@ TEST_CASE("extreme mass ratios: a column heavy-light-heavy carries its weight", 
     w.add_body({r}, {.position = {0, 0, r}, .material = heavy});
     w.add_body({r}, {.position = {0, 0, 3 * r}, .material = light});
     w.add_body({r}, {.position = {0, 0, 5 * r}, .material = heavy});
-    const double weight = test::total_mass(w) * test::g;
+    return floor;
+  };
+  for (const double ratio : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+    CAPTURE(ratio);
     const bool hard = ratio < 1e-3 || ratio > 1e3;
-    const bool first_converged = w.step(1e-4).solver.converged;
-    CHECK(first_converged == !hard);
-    for (int k = 0; k < (hard ? 1000 : 50); ++k) w.step(1e-4);
-    const auto& rep = w.last_report();
-    CHECK(rep.solver.converged);
-    CHECK(all_finite(w));
-    CHECK(w.wall_reaction(floor).z() == Approx(weight).epsilon(hard ? 1e-4 : 1e-6));
-    CHECK(rep.max_interpenetration < (hard ? 1e-2 : 1e-6));
+    {
+      world<test::nlgs_config> w{{.solver = {.tolerance = 1e-8, .sweeps_per_check = 10, .max_checks = 2000}}};
+      const auto floor = column(w, ratio);
+      const double weight = test::total_mass(w) * test::g;
+      const bool first_converged = w.step(1e-4).solver.converged;
+      CHECK(first_converged == !hard);
+      for (int k = 0; k < (hard ? 1000 : 50); ++k) w.step(1e-4);
+      const auto& rep = w.last_report();
+      CHECK(rep.solver.converged);
+      CHECK(all_finite(w));
+      CHECK(w.wall_reaction(floor).z() == Approx(weight).epsilon(hard ? 1e-4 : 1e-6));
+      CHECK(rep.max_interpenetration < (hard ? 1e-2 : 1e-6));
+    }
+    {
+      world<test::automatic_config> w{{.solver = {.tolerance = 1e-8, .sweeps_per_check = 10, .max_checks = 2000}}};
+      const auto floor = column(w, ratio);
+      const double weight = test::total_mass(w) * test::g;
+      int unconverged = 0, handed_over = 0;
+      for (int k = 0; k < 51; ++k) {
+        const auto& rep = w.step(1e-4);
+        unconverged += !rep.solver.converged;
+        handed_over += rep.solver.finished_by != solver_family::gauss_seidel;
+      }
+      CHECK(unconverged == 0);
+      if (hard) CHECK(handed_over > 0);
+      CHECK(all_finite(w));
+      CHECK(w.wall_reaction(floor).z() == Approx(weight).epsilon(hard ? 1e-2 : 1e-6));
+      CHECK(w.last_report().max_interpenetration < (hard ? 1e-5 : 1e-6));
+    }
   }
 }
 
@@ -89,8 +117,8 @@ TEST_CASE("extreme mass ratios: a column heavy-light-heavy carries its weight", 
 TEST_CASE("deep columns: reactions match the weight, sweeps grow with depth", "[stability][dense]") {
   int previous_sweeps = 0;
   for (const int layers : {10, 20, 40}) {
-    world<defaults<double>> w{{.solver = {.tolerance = 1e-6, .sweeps_per_check = 1, .max_checks = 100000,
-                                          .check_after_first_sweep = true}}};
+    world<test::nlgs_config> w{{.solver = {.tolerance = 1e-6, .sweeps_per_check = 1, .max_checks = 100000,
+                                           .check_after_first_sweep = true}}};
     const auto m = w.add_material({.density = 2500});
     const auto floor = w.add(boundaries::plane<double>{}, m);
     const double r = 1e-3;
