@@ -31,7 +31,7 @@ solvers::stored_automatic<>::parameters automatic_to(double tol) {
 }  // namespace
 
 TEST_CASE("admm: 1e-8 on every hard and shared FCLIB problem from a cold start", "[fclib][admm]") {
-  for (const fs::path file :
+  for (const fs::path& file :
        {hard_dir / "Moreau_KaplaTower-6x2.hdf5", hard_dir / "Moreau_MassRatioStack-12.hdf5",
         hard_dir / "Moreau_RockPile-48.hdf5", hard_dir / "Moreau_TightColumn-30.hdf5",
         shared_fclib / "Box_Stacks-i0122-82-5.hdf5", shared_fclib / "LMGC_100_PR_PerioBox-i00361-60-03000.hdf5",
