@@ -178,16 +178,22 @@ TEST_CASE("admm and newton: bad parameters are refused with the value named", "[
   CHECK_THROWS_WITH(newton.solve(p, wrong_size, {}), Catch::Contains("3 entries per contact"));
 }
 
+namespace {
+solve_report automatic_to_1e_10(const solvers::local_problem& problem, Eigen::VectorXd& r) {
+  solvers::stored_automatic<> solver;
+  solvers::stored_automatic<>::parameters prm;
+  prm.tolerance = 1e-10;
+  prm.sweeps_per_check = 1;
+  prm.max_checks = 100000;
+  return solver.solve(problem, r, prm);
+}
+}  // namespace
+
 TEST_CASE("stored_automatic: NLGS alone on an easy problem, a hand-over where NLGS stalls", "[admm]") {
   // Easy: the two-body stack of equal masses converges in a few sweeps, before any window ends.
   {
-    solvers::stored_automatic<> solver;
-    solvers::stored_automatic<>::parameters prm;
-    prm.tolerance = 1e-10;
-    prm.sweeps_per_check = 1;
-    prm.max_checks = 100000;
     Eigen::VectorXd r;
-    const auto report = solver.solve(two_body_stack(1.0, 1.0, 1e-3, 0.3), r, prm);
+    const auto report = automatic_to_1e_10(two_body_stack(1.0, 1.0, 1e-3, 0.3), r);
     CHECK(report.converged);
     CHECK(report.finished_by == solver_family::gauss_seidel);
     CHECK(report.admm_iterations == 0);
@@ -196,13 +202,8 @@ TEST_CASE("stored_automatic: NLGS alone on an easy problem, a hand-over where NL
   // m2/(m1 + m2) ≈ 0.999, so 1e-10 would take ~2e4 sweeps; the hand-over finishes it (Newton:
   // the active set, both contacts closed and sticking, is right from NLGS's iterate).
   {
-    solvers::stored_automatic<> solver;
-    solvers::stored_automatic<>::parameters prm;
-    prm.tolerance = 1e-10;
-    prm.sweeps_per_check = 1;
-    prm.max_checks = 100000;
     Eigen::VectorXd r;
-    const auto report = solver.solve(two_body_stack(1e-3, 1.0, 9.81e-4, 0.3), r, prm);
+    const auto report = automatic_to_1e_10(two_body_stack(1e-3, 1.0, 9.81e-4, 0.3), r);
     CHECK(report.converged);
     CHECK(report.finished_by == solver_family::newton);
     CHECK(report.newton_iterations > 0);
