@@ -9,9 +9,9 @@
 //     W stored from the step (contact/step_assembly.hpp), or the given local problem;
 //     semi-smooth Newton from the current iterate (semismooth_newton.hpp: a few sparse LUs when
 //       the active set is nearly right, as on a mass-ratio stack);
-//     if it misses fallback.tolerance, ADMM from r = 0 (admm.hpp: robust; measured, NLGS's
-//       stalled iterate is a poor start for it: the Kapla tower takes 5 510 iterations from it,
-//       375 cold), then Newton again from ADMM's iterate if ADMM missed it;
+//     if it misses fallback.tolerance, ADMM from r = 0 (admm.hpp: robust; NLGS's stalled
+//       iterate is a poor start for it, benchmarks/README.md "Hard problems"), then Newton
+//       again from ADMM's iterate if ADMM missed it;
 //     the best iterate (natural-map error) replaces NLGS's if it is better.
 // Until a stall the sweeps and checks are exactly NLGS's (the windows cut the same sequence of
 // blocks), so an easy problem gets NLGS's result bit for bit. The report says who finished
@@ -83,9 +83,8 @@ struct stall_rule {
 /// The solvers a stalled NLGS hands over to, and their settings.
 struct fallback_parameters {
   double tolerance = 1e-8;             ///< natural-map error the hand-over aims at (both solvers) [-]
-  /// No hand-over above this many contacts: the sparse factors of W grow faster than n (measured:
-  /// an ADMM iteration costs about one NLGS sweep at 173-356 contacts, 85 at 3 207 in a 3-D sphere
-  /// bed), and NLGS then runs to its cap as it would alone [-]
+  /// No hand-over above this many contacts: the sparse factors of W grow faster than n, so an
+  /// ADMM iteration soon costs many sweeps (benchmarks/README.md); NLGS then runs alone [-]
   std::size_t max_contacts = 1000;
   semismooth_newton::parameters newton_settings{};
   solvers::admm::parameters admm_settings{};

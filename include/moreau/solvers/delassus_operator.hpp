@@ -3,12 +3,12 @@
 // W x, W_αα, μ_α, q, and solves with the shifted matrix W + c I (c > 0, so it is positive
 // definite even where W is only semi-definite: redundant contacts, a body held by four).
 //
-//   assembled_delassus     W stored (an FCLIB file, world::local_problem()): W + c I factored
-//                          once per c by a sparse LDLᵀ (Eigen SimplicialLDLT), exact solves.
-//   matrix_free_delassus   the world's step (contact_problem.hpp, rigid_contact_problem.hpp):
-//                          W x = Hᵀ M⁻¹ H x through scratch velocity accumulators, nothing stored
-//                          beyond them; (W + c I) x = b by conjugate gradients preconditioned
-//                          with the blocks (W_αα + c I)⁻¹.
+//   assembled_delassus   W stored (an FCLIB file, world::local_problem(), or a stalled step's W
+//                        from contact/step_assembly.hpp): W + c I factored once per c by a sparse
+//                        LDLᵀ (Eigen SimplicialLDLT), exact solves.
+// ADMM takes any type with this interface (admm::solve_with); a matrix-free one (conjugate
+// gradients on H M⁻¹ Hᵀ + c I) would plug in here, and is not written: on the sizes the
+// automatic policy hands over (≤ 1 000 contacts) the direct solve is the cheaper.
 #pragma once
 
 #include <algorithm>
