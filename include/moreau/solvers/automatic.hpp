@@ -90,6 +90,15 @@ struct fallback_parameters {
   solvers::admm::parameters admm_settings{};
 };
 
+namespace detail {
+/// Adds the effort of a hand-over part (its iterations, of each family) to a running report.
+inline void add_effort(solve_report& total, const solve_report& part) noexcept {
+  total.iterations += part.iterations;
+  total.admm_iterations += part.admm_iterations;
+  total.newton_iterations += part.newton_iterations;
+}
+}  // namespace detail
+
 /// The hand-over sequence on a stored problem (see the file header).
 class fallback_solvers {
  public:
@@ -115,9 +124,7 @@ class fallback_solvers {
     out.error = error_now;
     out.converged = false;
     const auto keep_if_better = [&](const Eigen::VectorXd& candidate, const solve_report& r, solver_family who) {
-      out.iterations += r.iterations;
-      out.admm_iterations += r.admm_iterations;
-      out.newton_iterations += r.newton_iterations;
+      detail::add_effort(out, r);
       if (!r.converged && !(r.error < out.error)) return;
       reaction = candidate;
       out.error = r.error;
@@ -265,9 +272,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
       };
       const solve_report f =
           fallback_.run(stored, r, natural_map_error(stored, r), params.fallback, admm_budget, meets_criterion);
-      total.iterations += f.iterations;
-      total.admm_iterations += f.admm_iterations;
-      total.newton_iterations += f.newton_iterations;
+      detail::add_effort(total, f);
       if (f.finished_by == solver_family::gauss_seidel) return false;
       for (std::size_t k = 0; k < problem.size(); ++k) {
         auto& c = problem.contacts[k];
@@ -332,9 +337,7 @@ template <class Order = order::fixed> class stored_automatic {
         const solve_report f = fallback_.run(
             problem, reaction, w.error, fallback,
             params.stall.budget(before, w.error, w.iterations, params.tolerance, checks_left * params.sweeps_per_check));
-        total.iterations += f.iterations;
-        total.admm_iterations += f.admm_iterations;
-        total.newton_iterations += f.newton_iterations;
+        detail::add_effort(total, f);
         if (f.finished_by != solver_family::gauss_seidel) {
           total.finished_by = f.finished_by;
           total.converged = f.converged;
