@@ -129,5 +129,5 @@ TEST_CASE("golden state: the default AWJ run (h = 10 mm, Cv = 0, 4 mm column, se
               r.profile.mean_force, r.fit.gaussian_radius, r.fit.peak_pressure, run.sensor->step_count(),
               std::uint64_t(run.flight.iterations));
   report("awj_default", h.value());
-  CHECK(h.value() == 0x490c3c985c06b421ull);
+  CHECK(h.value() == 0x6e24c5cffd0dfa32ull);
 }

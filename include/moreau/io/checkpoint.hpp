@@ -5,7 +5,9 @@
 // shape data), the material table and its pair parameters, the persistent contact set (impulses,
 // tangent frames, anchors, its layout), the time, step count, last Δt and next id, and an
 // explicit integrator's forces and energy reference. The shuffle of the contacts is drawn from
-// the solver seed and the step count, so it needs no state of its own.
+// the solver seed and the step count, so it needs no state of its own; nor does the broad
+// phase: a cell grid is rebuilt every step, and a Verlet list lists its pairs in (i, j) order,
+// so the list a restart builds afresh gives the same contacts in the same order.
 //
 // Restart is LMGC90's: the program builds the scene again as it built it (the same definition,
 // materials, walls and bodies in the same order), then read_checkpoint() drops the bodies the
@@ -38,7 +40,6 @@
 #include <utility>
 #include <vector>
 
-#include <moreau/contact/detection/verlet_list.hpp>
 #include <moreau/core/error.hpp>
 #include <moreau/io/state_hash.hpp>
 
@@ -67,9 +68,6 @@ namespace detail {
 // quaternions are not trivially copyable by the trait's letter, but hold only their coefficients).
 template <class T>
 concept plain_bytes = std::is_trivially_destructible_v<T> && !std::is_pointer_v<T>;
-
-template <class B> struct is_verlet_list : std::false_type {};
-template <class G> struct is_verlet_list<contact::verlet_list<G>> : std::true_type {};
 
 }  // namespace detail
 
@@ -280,9 +278,6 @@ struct checkpoint_access {
 /// `extra`, the program's own data (e.g. a sensor's history), checksummed with the rest.
 /// O(N + contacts).
 template <class World> void write_checkpoint(const World& w, const std::string& path, std::string_view extra = {}) {
-  static_assert(!detail::is_verlet_list<typename World::broad_phase_type>::value,
-                "moreau::io::write_checkpoint: a Verlet list carries its pair list from step to step, which a "
-                "checkpoint does not hold; use contact::uniform_grid for runs that restart");
   const std::string payload = checkpoint_access::payload(w, extra);
   const std::string signature = config_signature<typename World::config>();
   fnv1a h;

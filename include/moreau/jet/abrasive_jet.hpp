@@ -27,6 +27,7 @@
 #include <moreau/jet/analysis.hpp>
 #include <moreau/jet/jet_run.hpp>
 #include <moreau/jet/stages.hpp>
+#include <moreau/contact/detection/verlet_list.hpp>
 #include <moreau/scene/defaults.hpp>
 #include <moreau/scene/observers.hpp>
 #include <moreau/scene/world.hpp>
@@ -39,6 +40,7 @@ namespace moreau::jet {
 /// Moreau–Jean, NLGS) plus quadratic air drag.
 struct jet_config : defaults<double> {
   using drag = moreau::drag::quadratic;
+  using broad_phase = contact::verlet_list<>;
 };
 
 /// Water beads as spheres, garnet as convex polyhedra, with quadratic air drag.

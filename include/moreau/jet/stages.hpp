@@ -507,15 +507,8 @@ void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_
   run.flight.energy_start = w.kinetic_energy() + w.potential_energy();
   const auto steps = static_cast<std::uint64_t>(std::llround(end_time / run.time_step));
   const std::uint64_t progress_every = std::max<std::uint64_t>(1, steps / 50);
-  constexpr bool can_checkpoint = !io::detail::is_verlet_list<typename World::broad_phase_type>::value;
   std::uint64_t first = 0;
-  if constexpr (can_checkpoint) {
-    if (!p.restart_file.empty()) first = detail::restore_flight(w, run, sinks, p.restart_file);
-  } else {
-    require(p.checkpoint_every == 0 && p.restart_file.empty(), "moreau::jet::launch_and_fly",
-            "checkpoints need a broad phase without state between steps (contact::uniform_grid); checkpoint_every",
-            p.checkpoint_every);
-  }
+  if (!p.restart_file.empty()) first = detail::restore_flight(w, run, sinks, p.restart_file);
   for (std::uint64_t k = first; k < steps && w.body_count() > 0; ++k) {
     if (k % progress_every == 0) progress(double(k) / double(steps));
     step_report r = w.step(run.time_step);
@@ -525,9 +518,8 @@ void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_
     run.beads_removed += sinks.apply(w);
     r.observer_seconds = detail::seconds_since(t_obs);
     run.flight.add(r);
-    if constexpr (can_checkpoint)
-      if (p.checkpoint_every > 0 && (k + 1) % p.checkpoint_every == 0)
-        detail::save_flight(w, run, sinks, k + 1, p.checkpoint_file);
+    if (p.checkpoint_every > 0 && (k + 1) % p.checkpoint_every == 0)
+      detail::save_flight(w, run, sinks, k + 1, p.checkpoint_file);
   }
   progress(1.0);
   run.flight_seconds = detail::seconds_since(t_flight);

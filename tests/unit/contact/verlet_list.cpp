@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <set>
 #include <utility>
 #include <vector>
@@ -76,6 +77,39 @@ TEST_CASE("verlet_list stays a superset of the touching pairs as bodies move", "
   CHECK(list.queries() == 60);
   CHECK(list.builds() >= 4);         // first, alert growth, radius change, removal
   CHECK(list.builds() <= 12);        // the drift alone never forces a build
+}
+
+// The pairs within alert, filtered from the list, come in ascending (i, j) whether the list was
+// just built or built steps ago: the order a restart (a fresh list) and the uninterrupted run
+// see is the same. Compared with a list rebuilt at every step from the same positions.
+TEST_CASE("verlet_list lists its pairs in (i, j) order, however old the list", "[contact][broad_phase]") {
+  split_mix64 rng(11);
+  const std::size_t n = 400;
+  std::vector<vec3<double>> x(n);
+  std::vector<double> r(n, 1e-4);
+  for (auto& p : x) p = {0.003 * rng.uniform(), 0.003 * rng.uniform(), 0.003 * rng.uniform()};
+  contact::verlet_list<> kept({.skin_factor = 1.0});
+  const double alert = 1e-5;
+  const auto within = [&](const contact::verlet_list<>& list) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    list.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+      if ((x[i] - x[j]).norm() <= r[i] + r[j] + alert) pairs.emplace_back(i, j);
+    });
+    return pairs;
+  };
+  std::size_t compared = 0;
+  for (int step = 0; step < 20; ++step) {
+    for (auto& p : x) p += 1e-6 * vec3<double>(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    kept.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), alert);
+    contact::verlet_list<> fresh({.skin_factor = 1.0});
+    fresh.rebuild(std::span<const vec3<double>>(x), std::span<const double>(r), alert);
+    const auto pairs = within(kept);
+    CHECK(pairs == within(fresh));
+    CHECK(std::is_sorted(pairs.begin(), pairs.end()));
+    compared += pairs.size();
+  }
+  CHECK(kept.builds() == 1);  // the old list served every step
+  CHECK(compared > 1000);
 }
 
 // A list built with skin 0 is rebuilt at every step and equals the distance-filtered grid.

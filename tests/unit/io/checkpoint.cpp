@@ -41,11 +41,16 @@ void write_file(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
 }
 
-struct checkpointed_run {
+// A Verlet list keeps its pairs from step to step; the restored world builds a new one.
+struct verlet_spheres : defaults<double> {
+  using broad_phase = contact::verlet_list<>;
+};
+
+template <class Config = defaults<double>> struct checkpointed_run {
   std::string file = "moreau_test_checkpoint.bin";
   std::uint64_t continued_hash = 0;
   checkpointed_run() {
-    world<defaults<double>> w;
+    world<Config> w;
     build(w);
     for (int k = 0; k < 30; ++k) w.step(1e-4);
     w.remove_bodies_if_not([&](std::size_t slot) { return w.bodies().id[slot] != 5; });
@@ -59,7 +64,7 @@ struct checkpointed_run {
 }  // namespace
 
 TEST_CASE("a world restored from its checkpoint continues as the run did, bit for bit", "[io][checkpoint]") {
-  const checkpointed_run run;
+  const checkpointed_run<> run;
   world<defaults<double>> w;
   build(w);
   io::read_checkpoint(w, run.file);
@@ -70,8 +75,49 @@ TEST_CASE("a world restored from its checkpoint continues as the run did, bit fo
   CHECK(io::state_hash(w) == run.continued_hash);
 }
 
+// A cloud drifting as a block at 2 m/s (no gravity) with a random spread of 0.2 m/s: the list
+// outlives many steps while the bodies cross grid cells, so the pairs of the list built before
+// the checkpoint come from the grid in another order than a fresh list's after the restart.
+template <class World> void build_drifting_cloud(World& w) {
+  const auto m = w.add_material({.density = 2500});
+  split_mix64 rng(9);
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const vec3<double> spread{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+        w.add_body(shapes::sphere<double>{0.9e-3 + 0.1e-3 * rng.uniform()},
+                   {.position = {2.05e-3 * i, 2.05e-3 * j, 2.05e-3 * k}, .velocity = vec3<double>(2, 1, 0) + 0.4 * spread,
+                    .material = m});
+      }
+}
+
+TEST_CASE("a world with a Verlet list restored from its checkpoint continues as the run did, bit for bit",
+          "[io][checkpoint]") {
+  const std::string file = "moreau_test_checkpoint_verlet.bin";
+  world<verlet_spheres>::definition def;
+  def.gravity = {0, 0, 0};
+  std::uint64_t continued_hash = 0;
+  std::size_t contacts = 0;
+  {
+    world<verlet_spheres> w(def);
+    build_drifting_cloud(w);
+    for (int k = 0; k < 60; ++k) w.step(1e-4);
+    io::write_checkpoint(w, file);
+    for (int k = 0; k < 60; ++k) contacts += w.step(1e-4).contacts;
+    continued_hash = io::state_hash(w);
+    CHECK(w.broad_phase().builds() < 30);  // the list was reused between builds
+  }
+  world<verlet_spheres> w(def);
+  build_drifting_cloud(w);
+  io::read_checkpoint(w, file);
+  for (int k = 0; k < 60; ++k) w.step(1e-4);
+  std::remove(file.c_str());
+  CHECK(contacts > 600);  // the bodies collide: the contact order matters
+  CHECK(io::state_hash(w) == continued_hash);
+}
+
 TEST_CASE("a checkpoint that is truncated or has any byte flipped is refused, the world untouched", "[io][checkpoint][bad_input]") {
-  const checkpointed_run run;
+  const checkpointed_run<> run;
   const std::string good = read_file(run.file);
   REQUIRE(good.size() > 1000);
   world<defaults<double>> w;
@@ -106,7 +152,7 @@ TEST_CASE("a checkpoint that is truncated or has any byte flipped is refused, th
 }
 
 TEST_CASE("a checkpoint of another Config, or of a world built otherwise, is refused with the reason", "[io][checkpoint][bad_input]") {
-  const checkpointed_run run;
+  const checkpointed_run<> run;
   world<frictionless_points> other;
   build(other);
   CHECK_THROWS_WITH(io::read_checkpoint(other, run.file), Contains("written by another Config") && Contains(run.file));

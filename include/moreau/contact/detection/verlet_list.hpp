@@ -14,6 +14,10 @@
 // Otherwise (or when the body count changed) the list is rebuilt. Bodies removed, added or
 // renumbered show up as radius changes or large displacements of their slots, so no
 // invalidation call is needed; the check is O(N) with no allocation.
+//
+// The list is kept sorted by (i, j): a caller that filters it by the exact alert test then
+// gets the pairs in an order that depends on the configuration only, not on when the list was
+// built, so a run restarted from a checkpoint (a fresh list) continues bit for bit.
 #pragma once
 
 #include <algorithm>
@@ -46,7 +50,7 @@ template <class Grid = uniform_grid> class verlet_list {
     if (!still_valid(centres, radii, double(alert))) build(centres, radii, double(alert));
   }
 
-  /// fn(i, j) for every listed pair, i < j; each pair once, in the order of the last build.
+  /// fn(i, j) for every listed pair, i < j; each pair once, in ascending (i, j).
   template <class Fn> void for_each_candidate_pair(Fn&& fn) const {
     for (const auto& [i, j] : pairs_) fn(i, j);
   }
@@ -67,7 +71,8 @@ template <class Grid = uniform_grid> class verlet_list {
       shift += centres[i].template cast<double>() - reference_[i];
     }
     if (n > 0) shift /= double(n);
-    const double budget = (built_alert_ + skin_ - alert) / 2;  // max |e_i| allowed
+    // max |e_i| allowed, less a relative 1e-12 so that rounding never lets a pair at the edge in
+    const double budget = (built_alert_ + skin_ - alert) / 2 * (1 - 1e-12);
     if (!(budget >= 0)) return false;
     const double budget2 = budget * budget;
     for (std::size_t i = 0; i < n; ++i)
@@ -89,6 +94,7 @@ template <class Grid = uniform_grid> class verlet_list {
       const double limit = double(radii[i]) + double(radii[j]) + reach;
       if ((centres[i] - centres[j]).template cast<double>().squaredNorm() < limit * limit) pairs_.emplace_back(i, j);
     });
+    std::sort(pairs_.begin(), pairs_.end());
     reference_.resize(n);
     reference_radius_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
