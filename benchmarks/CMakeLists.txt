@@ -41,6 +41,9 @@ endif()
 
 foreach(source ${moreau_bench_sources})
   get_filename_component(name ${source} NAME_WE)
+  if(name STREQUAL "bench_threads" AND NOT MOREAU_ENABLE_OPENMP)
+    continue()  # 1 against 2 threads: needs OpenMP
+  endif()
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
   if(TARGET ${name})
     message(FATAL_ERROR "moreau: benchmark benchmarks/${rel} is named like an existing target '${name}'; rename it")

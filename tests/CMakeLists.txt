@@ -56,6 +56,10 @@ moreau_add_catch_binary(physics moreau_physics_tests "physics." 10)
 # golden/: bit-identity guard (state hashes against committed values), Release builds only: the
 # sanitize preset neither builds nor runs it (its tests are unit.* and physics.*).
 moreau_add_catch_binary(golden moreau_golden_tests "golden." 60)
+# The same numbers on any number of threads: only an OpenMP build has threads to compare.
+if(MOREAU_ENABLE_OPENMP)
+  moreau_add_catch_binary(threads moreau_thread_tests "threads." 10)
+endif()
 # restart/: checkpoint, then restart in a new process, against one run (io/checkpoint.hpp).
 add_executable(moreau_restart_run restart/restart_run.cpp)
 target_link_libraries(moreau_restart_run PRIVATE moreau_test_settings)

@@ -43,6 +43,10 @@ template <class Record> struct contact_problem {
   /// leaves `free_velocity` empty: a check then needs no q_α, only this sum. Negative: the
   /// checks sum `free_velocity` themselves.
   double free_velocity_squared_sum = -1;
+  /// For a coloured order (solvers/contact_colouring.hpp): the first record of each group, then
+  /// size(); no two records of a group but the last share a body other than the static slot,
+  /// the last group is solved by one thread. Empty: no groups.
+  std::span<const std::uint32_t> group_start{};
 
   [[nodiscard]] std::size_t size() const noexcept { return contacts.size(); }
 
@@ -82,6 +86,22 @@ template <class Record> struct contact_problem {
     } else {
       velocity[c.a] += (c.inverse_mass_a * dp) * c.normal;
       velocity[c.b] -= (c.inverse_mass_b * dp) * c.normal;
+    }
+  }
+
+  /// apply_impulse without the static slot's update, which adds 0: the contacts of one colour
+  /// share no body but that slot, so they can be applied by several threads at once.
+  MOREAU_FORCE_INLINE void apply_impulse_in_colour(const Record& c, const impulse_type& dp) const noexcept {
+    if (c.b + 1 != velocity.size()) {
+      apply_impulse(c, dp);
+      return;
+    }
+    if constexpr (has_tangent) {
+      const vec3<scalar> s = c.second_tangent();
+      velocity[c.a] += c.inverse_mass_a * (dp[0] * c.normal + dp[1] * c.tangent.t + dp[2] * s);
+      if constexpr (has_spin) spin[c.a] -= c.levers.spin_a * (dp[1] * s - dp[2] * c.tangent.t);
+    } else {
+      velocity[c.a] += (c.inverse_mass_a * dp) * c.normal;
     }
   }
 };

@@ -68,6 +68,7 @@
 #include <moreau/scene/world_definition.hpp>
 #include <moreau/shapes/convex_polyhedron.hpp>
 #include <moreau/shapes/sphere.hpp>
+#include <moreau/solvers/contact_colouring.hpp>
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/local_problem.hpp>
 #include <moreau/solvers/local_solve.hpp>
@@ -146,6 +147,9 @@ template <class Config> class world {
   static_assert(!has_polyhedra || detail::solves_rigid_problems<solver_type, scalar>,
                 "moreau::world: scenes with polyhedra are solved by solvers::nonlinear_gauss_seidel<...> or "
                 "solvers::automatic<...>");
+  static constexpr bool is_coloured = solvers::order::is_coloured_v<typename solver_type::order>;
+  static_assert(!has_polyhedra || !is_coloured,
+                "moreau::world: the coloured order (solvers::order::coloured) is for sphere scenes in this version");
   using store_type = std::conditional_t<has_polyhedra, rigid_body_store<scalar>, body_store<sphere_type, kinematics>>;
   static constexpr bool has_rotation = store_type::has_rotation;
   static constexpr bool is_compliant = law::family == law_family::compliant;
@@ -715,6 +719,14 @@ template <class Config> class world {
         else
           w_.shuffle_contacts_(w_.detected_, w_.bodies_.size(), [](const detected_type& d) { return d.a; }, rng);
       }
+      if constexpr (is_coloured) {
+        split_mix64 rng(w_.def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (w_.step_count_ + 1)));
+        const auto& d = w_.detected_;
+        w_.colouring_(d.size(), w_.bodies_.size(), [&](std::size_t k, std::uint32_t& a, std::uint32_t& b) {
+          a = d[k].a;
+          b = (d[k].partner & wall_bit) != 0 ? solvers::order::contact_colouring::no_body : d[k].partner;
+        }, rng);
+      }
       w_.index_previous();
       w_.report_.detection_seconds = seconds_since(t_);
     }
@@ -805,7 +817,7 @@ template <class Config> class world {
   using problem_type =
       std::conditional_t<has_polyhedra, contact::rigid_contact_problem<scalar>, contact::contact_problem<record_type>>;
   static constexpr bool checks_visit =
-      !has_polyhedra &&
+      !has_polyhedra && !is_coloured &&
       requires(solver_type& s, const problem_type& p, const typename solver_type::parameters& prm) {
         s.solve(p, prm, [](std::size_t, const impulse_type&) {});
       };
@@ -817,6 +829,7 @@ template <class Config> class world {
       problem_type p{records_, {}, velocity_, {}};
       if constexpr (record_type::has_levers) p.spin = spin_;
       p.free_velocity_squared_sum = free_velocity_squared_sum_;
+      if constexpr (is_coloured) p.group_start = group_start_;
       return p;
     }
   }
@@ -971,8 +984,21 @@ template <class Config> class world {
         body_start = shuffle_contacts_.body_start();
         order = shuffle_contacts_.order();
       }
+    // Coloured: the records follow the colouring's groups; group_start_ counts the records kept.
+    std::span<const std::uint32_t> group_of_order;
+    std::size_t next_group = 0;
+    if constexpr (is_coloured) {
+      order = colouring_.order();
+      group_of_order = colouring_.group_start();
+      group_start_.clear();
+    }
     const std::size_t detected = detected_.size();
     for (std::size_t i = 0; i < detected; ++i) {
+      if constexpr (is_coloured)
+        while (next_group + 1 < group_of_order.size() && group_of_order[next_group] == i) {
+          group_start_.push_back(static_cast<std::uint32_t>(records_.size()));
+          ++next_group;
+        }
       if (!order.empty() && i + 2 * prefetch_ahead < detected) {
         const detected_contact* ahead = detected_.data() + order[i + 2 * prefetch_ahead];
         prefetch_for_read(ahead);
@@ -1045,6 +1071,13 @@ template <class Config> class world {
       else
         free_velocity_squared_sum_ += double(q * q);
       problem.apply_impulse(c, c.impulse);  // warm start into the accumulators
+    }
+    if constexpr (is_coloured) {
+      while (next_group + 1 < group_of_order.size()) {  // groups at the end, with no records
+        group_start_.push_back(static_cast<std::uint32_t>(records_.size()));
+        ++next_group;
+      }
+      group_start_.push_back(static_cast<std::uint32_t>(records_.size()));
     }
   }
 
@@ -1474,6 +1507,9 @@ template <class Config> class world {
   MOREAU_NO_UNIQUE_ADDRESS present_if<solver_type::order::is_shuffled && !has_polyhedra,
                                       solvers::order::tiled_shuffle<detected_type>, shuffle_tag>
       shuffle_contacts_;
+  struct colouring_tag {};
+  MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, solvers::order::contact_colouring, colouring_tag> colouring_;
+  MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, std::vector<std::uint32_t>, colouring_tag> group_start_;
   std::vector<record_type> records_;
   std::vector<info_type> info_;
   double free_velocity_squared_sum_ = 0;  // Σ_α ‖q_α‖² of the last assembly

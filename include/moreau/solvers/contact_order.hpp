@@ -17,12 +17,26 @@ namespace moreau::solvers::order {
 /// Contacts in detection order (grid order): deterministic, cache friendly.
 struct fixed {
   static constexpr bool is_shuffled = false;
+  static constexpr bool is_coloured = false;
 };
 
 /// A fresh random permutation every step, from the solver's seed (tiled_shuffle below).
 struct shuffled {
   static constexpr bool is_shuffled = true;
+  static constexpr bool is_coloured = false;
 };
+
+/// Contacts grouped by colour, no two contacts of a colour sharing a body (contact_colouring.hpp):
+/// a colour's local solves are independent, so threads share a colour and the result is the same
+/// for any thread count. Within a colour the detection order is kept; the order of the colours
+/// is drawn every step from the solver's seed.
+struct coloured {
+  static constexpr bool is_shuffled = false;
+  static constexpr bool is_coloured = true;
+};
+
+/// Whether an order policy groups the contacts by colour (orders written before it say nothing).
+template <class Order> inline constexpr bool is_coloured_v = requires { requires Order::is_coloured; };
 
 /// Number of contacts in one tile of a shuffled order. A problem of at most this many
 /// contacts gets one Fisher–Yates permutation of the detection order.

@@ -40,6 +40,18 @@ struct lmgc90_norm_sums {
     if (normal(r1) > 0) ++loaded;
   }
 
+  /// Adds the sums of a later range of contacts (their maxima taken).
+  void merge(const lmgc90_norm_sums& o) noexcept {
+    sum_dvdv += o.sum_dvdv;
+    max_dvdv = std::max(max_dvdv, o.max_dvdv);
+    sum_dvdvrr += o.sum_dvdvrr;
+    max_dvdvrr = std::max(max_dvdvrr, o.max_dvdvrr);
+    sum_dvor += o.sum_dvor;
+    sum_wrr += o.sum_wrr;
+    sum_wrwr += o.sum_wrwr;
+    loaded += o.loaded;
+  }
+
   /// The normalised norms into m. `negligible`: the reactions change velocities by round-off
   /// only (see nonlinear_gauss_seidel::measure), and the norms are left at 0.
   void finish(convergence_measures& m, bool negligible = false) const noexcept {

@@ -25,13 +25,16 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include <moreau/contact/contact_problem.hpp>
 #include <moreau/contact/rigid_contact_problem.hpp>
 #include <moreau/core/cone.hpp>
 #include <moreau/core/error.hpp>
+#include <moreau/core/parallel.hpp>
 #include <moreau/solvers/concepts.hpp>
 #include <moreau/solvers/contact_order.hpp>
 #include <moreau/solvers/convergence.hpp>
@@ -82,6 +85,11 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
 
   template <class Record, class Visit>
   solve_report solve(const contact::contact_problem<Record>& problem, const parameters& params, Visit&& visit) const {
+    if constexpr (solvers::order::is_coloured_v<Order>) {
+      static_assert(std::is_same_v<std::remove_cvref_t<Visit>, no_visit>,
+                    "moreau::solvers::nonlinear_gauss_seidel: a coloured solve checks in parallel and visits nothing");
+      return solve_coloured(problem, params);
+    }
     solve_report report;
     if (problem.size() == 0) return report;
     using T = typename contact::contact_problem<Record>::scalar;
@@ -126,48 +134,69 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   /// The same, showing each contact's local velocity to `visit` (see no_visit).
   template <class Record, class Visit>
   static convergence_measures measure(const contact::contact_problem<Record>& problem, Visit&& visit) {
-    using T = typename contact::contact_problem<Record>::scalar;
-    lmgc90_norm_sums sums;
-    double sum_f = 0, sum_q = 0, sum_r = 0, sum_u = 0;
-    const bool q_summed = problem.free_velocity_squared_sum >= 0;
-    for (std::size_t k = 0; k < problem.size(); ++k) {
-      const Record& c = problem.contacts[k];
-      const auto u = problem.local_velocity(c);
-      visit(k, u);
-      const auto r0 = c.impulse;
-      if (!q_summed) sum_q += double(square(problem.free_velocity[k]));
-      // Unloaded and not closing (as in sweep_once): r¹ = r⁰ = 0 adds nothing to the LMGC90
-      // sums, and the natural map is 0 (r⁰ − Π(−u − μ‖u_T‖e_N) with u_n ≥ 0 lies in the polar
-      // cone); only ‖u‖ counts.
-      if (is_zero(r0) && normal_of(u) + c.bias >= T(0)) {
-        auto u_open = u;
-        normal_of(u_open) += c.bias;
-        sum_u += double(square(u_open));
-        continue;
-      }
-      const auto r1 = local_solution(c, u);
-      // W = diag(w_n, w_t, w_t): Wr⁰, Wr¹ from one diagonal (2 divisions).
-      const auto w = contact::delassus_diagonal(c);
-      sums.add(r0, r1, decltype(r0)(scale(w, r0)), decltype(r0)(scale(w, r1)));
+    measure_sums sums;
+    for (std::size_t k = 0; k < problem.size(); ++k) add_measures(problem, k, visit, sums);
+    return finish_measures(problem, sums);
+  }
 
-      // Natural map (Siconos fc3d_compute_error): u_full = W r + q = H^T v + bias e_N.
-      auto u_full = u;
-      normal_of(u_full) += c.bias;
-      if constexpr (Record::has_tangent) {
-        const T mu = c.tangent.friction;
-        vec3<T> shifted = r0 - u_full;
-        shifted[0] -= mu * std::sqrt(u_full[1] * u_full[1] + u_full[2] * u_full[2]);
-        const vec3<T> f = r0 - math::project_onto_cone(shifted, mu);
-        sum_f += double(f.squaredNorm());
-      } else {
-        const T f = r0 - std::max(T(0), r0 - u_full);
-        sum_f += double(f * f);
-      }
-      sum_r += double(square(r0));
-      sum_u += double(square(u_full));
+  /// The sums a check accumulates contact by contact; merge() adds a later range's.
+  struct measure_sums {
+    lmgc90_norm_sums norms;
+    double f = 0, q = 0, r = 0, u = 0;
+    void merge(const measure_sums& o) noexcept {
+      norms.merge(o.norms);
+      f += o.f;
+      q += o.q;
+      r += o.r;
+      u += o.u;
     }
-    if (q_summed) sum_q = problem.free_velocity_squared_sum;
-    return finish_measures(sums, sum_f, sum_q, sum_r, sum_u, problem.size());
+  };
+
+  template <class Record, class Visit>
+  MOREAU_FORCE_INLINE static void add_measures(const contact::contact_problem<Record>& problem, std::size_t k,
+                                               Visit&& visit, measure_sums& s) {
+    using T = typename contact::contact_problem<Record>::scalar;
+    const bool q_summed = problem.free_velocity_squared_sum >= 0;
+    const Record& c = problem.contacts[k];
+    const auto u = problem.local_velocity(c);
+    visit(k, u);
+    const auto r0 = c.impulse;
+    if (!q_summed) s.q += double(square(problem.free_velocity[k]));
+    // Unloaded and not closing (as in sweep_once): r¹ = r⁰ = 0 adds nothing to the LMGC90
+    // sums, and the natural map is 0 (r⁰ − Π(−u − μ‖u_T‖e_N) with u_n ≥ 0 lies in the polar
+    // cone); only ‖u‖ counts.
+    if (is_zero(r0) && normal_of(u) + c.bias >= T(0)) {
+      auto u_open = u;
+      normal_of(u_open) += c.bias;
+      s.u += double(square(u_open));
+      return;
+    }
+    const auto r1 = local_solution(c, u);
+    // W = diag(w_n, w_t, w_t): Wr⁰, Wr¹ from one diagonal (2 divisions).
+    const auto w = contact::delassus_diagonal(c);
+    s.norms.add(r0, r1, decltype(r0)(scale(w, r0)), decltype(r0)(scale(w, r1)));
+
+    // Natural map (Siconos fc3d_compute_error): u_full = W r + q = H^T v + bias e_N.
+    auto u_full = u;
+    normal_of(u_full) += c.bias;
+    if constexpr (Record::has_tangent) {
+      const T mu = c.tangent.friction;
+      vec3<T> shifted = r0 - u_full;
+      shifted[0] -= mu * std::sqrt(u_full[1] * u_full[1] + u_full[2] * u_full[2]);
+      const vec3<T> f = r0 - math::project_onto_cone(shifted, mu);
+      s.f += double(f.squaredNorm());
+    } else {
+      const T f = r0 - std::max(T(0), r0 - u_full);
+      s.f += double(f * f);
+    }
+    s.r += double(square(r0));
+    s.u += double(square(u_full));
+  }
+
+  template <class Record>
+  static convergence_measures finish_measures(const contact::contact_problem<Record>& problem, const measure_sums& s) {
+    const double sum_q = problem.free_velocity_squared_sum >= 0 ? problem.free_velocity_squared_sum : s.q;
+    return finish_measures(s.norms, s.f, sum_q, s.r, s.u, problem.size());
   }
 
   /// The measures from their sums over n contacts: LMGC90's norms and the natural map relative
@@ -236,24 +265,105 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
  private:
   template <bool Relaxed, class Record, class T>
   MOREAU_FORCE_INLINE static void sweep_once(const contact::contact_problem<Record>& problem, T omega) {
+    for (Record& c : problem.contacts) update_contact<Relaxed, false>(problem, c, omega);
+  }
+
+  /// One contact's local solve and update. InColour: the update leaves the static slot alone
+  /// (contact_problem::apply_impulse_in_colour), so contacts of one colour run on any thread.
+  template <bool Relaxed, bool InColour, class Record, class T>
+  MOREAU_FORCE_INLINE static void update_contact(const contact::contact_problem<Record>& problem, Record& c, T omega) {
     using impulse = typename Record::impulse_type;
-    for (Record& c : problem.contacts) {
-      // An unloaded contact that is not closing stays unloaded: at p_old = 0 the one-contact
-      // solution is r = 0 iff b_n = u_n + bias ≥ 0, so Δp = 0 and the tangential velocity, the
-      // relaxation and the update can be skipped. The result is the full solve's, bit for bit
-      // up to the sign of zero; open contacts within the alert distance are a third of a
-      // settling bed's.
-      if (is_zero(c.impulse) && problem.normal_velocity(c) + c.bias >= T(0)) continue;
-      impulse p = local_solution(c, problem.local_velocity(c));
-      if constexpr (Relaxed) {
-        if constexpr (Record::has_tangent)
-          p = relaxed(p, c.impulse, omega, c.tangent.friction);
-        else
-          p = relaxed(p, c.impulse, omega, T(0));
-      }
-      const impulse dp = p - c.impulse;
-      c.impulse = p;
+    // An unloaded contact that is not closing stays unloaded: at p_old = 0 the one-contact
+    // solution is r = 0 iff b_n = u_n + bias ≥ 0, so Δp = 0 and the tangential velocity, the
+    // relaxation and the update can be skipped. The result is the full solve's, bit for bit
+    // up to the sign of zero; open contacts within the alert distance are a third of a
+    // settling bed's.
+    if (is_zero(c.impulse) && problem.normal_velocity(c) + c.bias >= T(0)) return;
+    impulse p = local_solution(c, problem.local_velocity(c));
+    if constexpr (Relaxed) {
+      if constexpr (Record::has_tangent)
+        p = relaxed(p, c.impulse, omega, c.tangent.friction);
+      else
+        p = relaxed(p, c.impulse, omega, T(0));
+    }
+    const impulse dp = p - c.impulse;
+    c.impulse = p;
+    if constexpr (InColour)
+      problem.apply_impulse_in_colour(c, dp);
+    else
       problem.apply_impulse(c, dp);
+  }
+
+  /// The coloured order (order::coloured): the same blocks of sweeps and checks as solve(), the
+  /// contacts of a colour shared among the threads, the last group by one thread, and each check
+  /// summed over fixed chunks added in order (core/parallel.hpp): the same numbers for any
+  /// number of threads. Without OpenMP it runs the same code on one thread.
+  template <class Record>
+  solve_report solve_coloured(const contact::contact_problem<Record>& problem, const parameters& params) const {
+    solve_report report;
+    const std::size_t n = problem.size();
+    if (n == 0) return report;
+    using T = typename contact::contact_problem<Record>::scalar;
+    const T omega = T(params.relaxation);
+    const std::uint32_t whole[2] = {0, static_cast<std::uint32_t>(n)};
+    const std::span<const std::uint32_t> groups =
+        problem.group_start.empty() ? std::span<const std::uint32_t>(whole) : problem.group_start;
+    require(groups.size() >= 2 && groups.back() == n, "moreau::solvers::nonlinear_gauss_seidel",
+            "a coloured problem's group starts must end at its size", groups.back());
+    std::vector<measure_sums> partial(chunk_count(n));
+    bool converged = false;
+    std::chrono::steady_clock::time_point t_check;
+    MOREAU_OMP(parallel)
+    {
+      for (int block = 0; block < params.max_checks; ++block) {
+        const int sweeps = block == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;
+        for (int sweep = 0; sweep < sweeps; ++sweep) {
+          if (omega == T(1))
+            sweep_coloured<false>(problem, groups, omega);
+          else
+            sweep_coloured<true>(problem, groups, omega);
+        }
+        MOREAU_OMP(single)
+        t_check = std::chrono::steady_clock::now();
+        MOREAU_OMP(for schedule(static))
+        for (std::size_t chunk = 0; chunk < partial.size(); ++chunk) {
+          measure_sums s;
+          const std::size_t last = std::min(n, (chunk + 1) * parallel_chunk);
+          for (std::size_t k = chunk * parallel_chunk; k < last; ++k) add_measures(problem, k, no_visit{}, s);
+          partial[chunk] = s;
+        }
+        MOREAU_OMP(single)
+        {
+          measure_sums total;
+          for (const measure_sums& s : partial) total.merge(s);
+          report.iterations += sweeps;
+          report.measures = finish_measures(problem, total);
+          report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_check).count();
+          ++report.checks;
+          report.error = Criterion::error(report.measures);
+          converged = report.converged = Criterion::converged(report.measures, params.tolerance);
+        }
+        if (converged) break;
+      }
+    }
+    return report;
+  }
+
+  // Inside the parallel region of solve_coloured: every thread calls it.
+  template <bool Relaxed, class Record, class T>
+  static void sweep_coloured(const contact::contact_problem<Record>& problem, std::span<const std::uint32_t> groups,
+                             T omega) {
+    Record* const c = problem.contacts.data();
+    for (std::size_t g = 0; g + 1 < groups.size(); ++g) {
+      const std::size_t first = groups[g], last = groups[g + 1];
+      if (first == last) continue;
+      if (g + 2 == groups.size()) {
+        MOREAU_OMP(single)
+        for (std::size_t k = first; k < last; ++k) update_contact<Relaxed, false>(problem, c[k], omega);
+      } else {
+        MOREAU_OMP(for schedule(static))
+        for (std::size_t k = first; k < last; ++k) update_contact<Relaxed, true>(problem, c[k], omega);
+      }
     }
   }
 

@@ -36,6 +36,11 @@ struct fixed_order_config : defaults<double> {
   using solver = solvers::nonlinear_gauss_seidel<solvers::criteria::qm16, solvers::order::fixed>;
 };
 
+/// Contacts grouped by colour (solvers/contact_colouring.hpp), the order a parallel sweep needs.
+struct coloured_config : defaults<double> {
+  using solver = solvers::nonlinear_gauss_seidel<solvers::criteria::qm16, solvers::order::coloured>;
+};
+
 inline constexpr double g = 9.81;
 
 template <class W> double total_mass(const W& w) {
