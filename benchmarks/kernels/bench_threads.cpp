@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-// The step on 1 and 2 threads (OpenMP, solvers::order::coloured), the same bed in one run: the
-// dense layers of bench_step (common/dense_packing.hpp), settled by 200 quenched steps, copied,
-// then timed in 5 rounds that each run the same steps on the copy at 1 thread and on the copy
-// at 2 threads, every step from rest (as bench_step). The copies' state hashes at the end say
-// whether the two thread counts gave the same numbers, bit for bit.
+// The step on 1 and 2 threads (OpenMP, solvers::order::coloured, contact::verlet_list), the same
+// bed in one run: the dense layers of bench_step (common/dense_packing.hpp), settled by 200
+// quenched steps, copied, then timed in 5 rounds that each run the same steps on the copy at 1
+// thread and on the copy at 2 threads, every step from rest (as bench_step). The copies' state
+// hashes at the end say whether the two thread counts gave the same numbers, bit for bit.
 //   bench=threads bodies=… contacts=… solve=one_sweep|to_tolerance ns_per_body_step_1=…
-//     ns_per_body_step_2=… speedup=… solve_speedup=… identical=yes|no
+//     ns_per_body_step_2=… speedup=… solve_speedup=… identical=yes|no, then the other phases in ns
+//     per body-step at 1 and 2 threads (detection_1/_2: predict, broad and narrow phase, colouring;
+//     assembly: free velocity and records; update: positions and the contacts' memory)
 // solve=one_sweep: one sweep and one check a step (bench_step's O(N) line); to_tolerance: QM/16
 // 1e-4, a check every 10 sweeps. Then, per bed, the convergence of the coloured order against
 // the shuffled one of the default solver, both sequential, on beds built and settled alike:
@@ -18,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include <moreau/contact/detection/verlet_list.hpp>
 #include <moreau/core/parallel.hpp>
 #include <moreau/io/state_hash.hpp>
 
@@ -25,8 +28,11 @@
 
 namespace {
 
+// The coloured order, and the Verlet list: its pairs are filtered on the threads (the cell
+// grid's walk is one thread).
 struct coloured_config : moreau::defaults<double> {
   using solver = moreau::solvers::nonlinear_gauss_seidel<moreau::solvers::criteria::qm16, moreau::solvers::order::coloured>;
+  using broad_phase = moreau::contact::verlet_list<>;
 };
 using moreau::bench::bed_shape;
 constexpr double dt = 1e-4;
@@ -42,7 +48,7 @@ template <class Config> moreau::world<Config> settled_bed(std::size_t n, bed_sha
 }
 
 struct timing {
-  double step = 0, solve = 0;
+  double step = 0, solve = 0, detection = 0, assembly = 0, update = 0;
   std::uint64_t steps = 0, sweeps = 0;
 };
 
@@ -57,6 +63,9 @@ template <class World> void time_steps(World& w, int threads, int steps, bool on
   moreau::bench::settle_quenched(w, steps, dt, [&](const moreau::step_report& r) {
     t.step += r.detection_seconds + r.free_velocity_seconds + r.solve_seconds + r.update_seconds;
     t.solve += r.solve_seconds;
+    t.detection += r.detection_seconds;
+    t.assembly += r.free_velocity_seconds;
+    t.update += r.update_seconds;
     t.sweeps += r.solver.iterations;
     ++t.steps;
   });
@@ -77,11 +86,13 @@ void run_bed(std::size_t n, bed_shape bed) {
     const bool identical = moreau::io::state_hash(one) == moreau::io::state_hash(two) && t1.sweeps == t2.sweeps;
     std::printf("bench=threads bed=%s bodies=%zu contacts=%zu solve=%s ns_per_body_step_1=%.0f ns_per_body_step_2=%.0f "
                 "speedup=%.3f solve_ns_per_body_step_1=%.0f solve_ns_per_body_step_2=%.0f solve_speedup=%.3f "
-                "sweeps_per_step=%.2f identical=%s\n",
+                "sweeps_per_step=%.2f identical=%s detection_1=%.0f detection_2=%.0f assembly_1=%.0f assembly_2=%.0f "
+                "update_1=%.0f update_2=%.0f\n",
                 moreau::bench::bed_name(bed), one.body_count(), one.last_report().contacts,
                 one_sweep ? "one_sweep" : "to_tolerance", t1.step * per, t2.step * per, t1.step / t2.step,
                 t1.solve * per, t2.solve * per, t1.solve / t2.solve, double(t1.sweeps) / double(t1.steps),
-                identical ? "yes" : "no");
+                identical ? "yes" : "no", t1.detection * per, t2.detection * per, t1.assembly * per, t2.assembly * per,
+                t1.update * per, t2.update * per);
     std::fflush(stdout);
   }
   // Convergence per sweep, sequential: the default (shuffled) order against the coloured one.

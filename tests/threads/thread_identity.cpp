@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The step on several threads (OpenMP build, solvers::order::coloured) gives the same numbers
-// as on one, bit for bit: a settling bed of 1 500 beads (more than 4 096 contacts, so the checks
-// sum over three or more chunks) stepped from the same start on 1, 2 and 3 threads.
+// as on one, bit for bit: a settling bed of 3 000 beads (more than parallel_minimum contacts, so
+// every phase runs on the threads and the checks sum over several chunks) stepped from the same
+// start on 1, 2 and 3 threads, with the Verlet list (its pairs filtered in chunks) and without.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <vector>
 
+#include <moreau/contact/detection/verlet_list.hpp>
 #include <moreau/core/parallel.hpp>
 #include <moreau/io/state_hash.hpp>
 
@@ -16,21 +18,28 @@
 
 using namespace moreau;
 
-TEST_CASE("a coloured solve gives the same state on 1, 2 and 3 threads", "[threads]") {
+namespace {
+struct coloured_verlet_config : test::coloured_config {
+  using broad_phase = contact::verlet_list<>;
+};
+}  // namespace
+
+TEMPLATE_TEST_CASE("a coloured step gives the same state on 1, 2 and 3 threads", "[threads]", test::coloured_config,
+                   coloured_verlet_config) {
   REQUIRE(has_openmp);
   // A geometric deposit (at rest sphere by sphere, not as a whole): freed, it settles.
   split_mix64 rng(4);
-  std::vector<double> radii(1500);
+  std::vector<double> radii(3000);
   for (double& r : radii) r = 1e-3 * (0.8 + 0.4 * rng.uniform());
-  const double R = 0.012;
+  const double R = 0.017;
   const auto deposit = generation::deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = 4});
   std::uint64_t hash[3] = {};
   std::uint64_t sweeps[3] = {};
   std::size_t contacts = 0;
   for (int threads = 1; threads <= 3; ++threads) {
     set_threads(threads);
-    world<test::coloured_config> w{{.contact_law = {.friction = 0.4},
-                                    .solver = {.tolerance = 1e-4, .sweeps_per_check = 10, .max_checks = 50}}};
+    world<TestType> w{{.contact_law = {.friction = 0.4},
+                       .solver = {.tolerance = 1e-4, .sweeps_per_check = 10, .max_checks = 50}}};
     const auto m = w.add_material({.density = 2500});
     w.add(boundaries::plane<double>{}, m);
     w.add(boundaries::cylinder<double>{.axis = {0, 0, 1}, .radius = R, .length = 0.2}, m);
@@ -42,7 +51,7 @@ TEST_CASE("a coloured solve gives the same state on 1, 2 and 3 threads", "[threa
   }
   set_threads(available_threads());
   INFO("contacts " << contacts << " sweeps " << sweeps[0]);
-  CHECK(contacts > 2 * parallel_chunk);
+  CHECK(contacts > parallel_minimum);  // above it every phase runs on the threads
   CHECK(sweeps[0] > 60 * 5);  // the bed moves: the solves take many sweeps
   CHECK(sweeps[1] == sweeps[0]);
   CHECK(sweeps[2] == sweeps[0]);

@@ -16,6 +16,7 @@
 
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
+#include <moreau/core/parallel.hpp>
 #include <moreau/integrators/concepts.hpp>
 
 namespace moreau::integrators {
@@ -54,6 +55,7 @@ struct moreau_jean {
                       std::vector<vec3<T>>& q_m) {
     q_m.resize(q.size());
     const T h = (T(1) - theta) * dt;
+    MOREAU_OMP(parallel for schedule(static) if (q.size() > parallel_minimum))
     for (std::size_t i = 0; i < q.size(); ++i) q_m[i] = q[i] + h * v[i];
   }
 
@@ -62,6 +64,7 @@ struct moreau_jean {
   static void update_positions(const std::vector<vec3<T>>& q_m, const vec3<T>* v_next, T dt, T theta,
                                std::vector<vec3<T>>& q) {
     const T h = theta * dt;
+    MOREAU_OMP(parallel for schedule(static) if (q.size() > parallel_minimum))
     for (std::size_t i = 0; i < q.size(); ++i) q[i] = q_m[i] + h * v_next[i];
   }
 
@@ -69,6 +72,7 @@ struct moreau_jean {
   template <class T>
   static void update_orientations(std::vector<quat<T>>& R, std::vector<vec3<T>>& omega, const vec3<T>* omega_next,
                                   T dt, T theta) {
+    MOREAU_OMP(parallel for schedule(static) if (R.size() > parallel_minimum))
     for (std::size_t i = 0; i < R.size(); ++i) {
       const vec3<T> w = (T(1) - theta) * omega[i] + theta * omega_next[i];
       if (w.squaredNorm() > 0) R[i] = (math::exp_map<T>(dt * w) * R[i]).normalized();  // no spin: R stays

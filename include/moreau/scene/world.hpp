@@ -54,6 +54,7 @@
 #include <moreau/core/error.hpp>
 #include <moreau/core/math.hpp>
 #include <moreau/core/morton.hpp>
+#include <moreau/core/parallel.hpp>
 #include <moreau/core/prefetch.hpp>
 #include <moreau/core/random.hpp>
 #include <moreau/core/type_list.hpp>
@@ -792,6 +793,21 @@ template <class Config> class world {
           w_.add_interpenetration(g_end, w_.info_[k].local_size, sums_);
         }
         w_.rigid_remember_contacts();
+      } else if constexpr (is_coloured) {
+        // On all threads: fixed chunks, their sums added in order (the same for any thread count).
+        const problem_type problem = w_.problem();
+        const std::size_t m = w_.records_.size(), chunks = chunk_count(m);
+        std::vector<interpenetration_sums> part(chunks);
+        MOREAU_OMP(parallel for schedule(static) if (m > parallel_minimum))
+        for (std::size_t ch = 0; ch < chunks; ++ch) {
+          const std::size_t last = std::min(m, (ch + 1) * parallel_chunk);
+          for (std::size_t k = ch * parallel_chunk; k < last; ++k)
+            w_.measure_and_remember(k, problem.normal_velocity(w_.records_[k]), dt, theta, part[ch]);
+        }
+        for (const interpenetration_sums& p : part) {
+          sums_.max_ratio = std::max(sums_.max_ratio, p.max_ratio);
+          sums_.sum_ratio += p.sum_ratio;
+        }
       } else if constexpr (!checks_visit) {
         const problem_type problem = w_.problem();
         for (std::size_t k = 0; k < w_.records_.size(); ++k)
@@ -896,19 +912,57 @@ template <class Config> class world {
     radii_.resize(n);
     for (std::size_t i = 0; i < n; ++i) radii_[i] = bodies_.shape[i].radius;
     broad_phase_.rebuild(std::span<const vec3<scalar>>(x), std::span<const scalar>(radii_), alert);
+    if constexpr (has_openmp && requires { broad_phase_.pairs(); }) {
+      detect_in_chunks(x, alert);
+      return;
+    }
     broad_phase_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
       if (auto g = contact::collide_spheres(x[i], radii_[i], x[j], radii_[j], alert)) detected_.push_back({i, j, *g});
     });
-    for (std::uint32_t i = 0; i < n; ++i) {
-      for (std::uint32_t w = 0; w < walls_.planes.size(); ++w)
-        if (walls_.plane_enabled[w])
-          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], walls_.planes[w], alert))
-            detected_.push_back({i, wall_bit | w, *g});
-      for (std::uint32_t w = 0; w < walls_.cylinders.size(); ++w)
-        if (walls_.cylinder_enabled[w])
-          if (auto g = contact::collide_sphere_wall(x[i], radii_[i], walls_.cylinders[w], alert))
-            detected_.push_back({i, wall_bit | cylinder_bit | w, *g});
+    for (std::uint32_t i = 0; i < n; ++i) detect_walls(x, i, alert, detected_);
+  }
+
+  void detect_walls(const std::vector<vec3<scalar>>& x, std::uint32_t i, scalar alert,
+                    std::vector<detected_contact>& out) const {
+    for (std::uint32_t w = 0; w < walls_.planes.size(); ++w)
+      if (walls_.plane_enabled[w])
+        if (auto g = contact::collide_sphere_wall(x[i], radii_[i], walls_.planes[w], alert))
+          out.push_back({i, wall_bit | w, *g});
+    for (std::uint32_t w = 0; w < walls_.cylinders.size(); ++w)
+      if (walls_.cylinder_enabled[w])
+        if (auto g = contact::collide_sphere_wall(x[i], radii_[i], walls_.cylinders[w], alert))
+          out.push_back({i, wall_bit | cylinder_bit | w, *g});
+  }
+
+  // The narrow phase of a broad phase that lists its pairs (contact::verlet_list) on all
+  // threads: fixed chunks of the list, then of the bodies (walls), each into its own buffer,
+  // joined in chunk order, so detected_ is the one-thread loop's, entry for entry.
+  void detect_in_chunks(const std::vector<vec3<scalar>>& x, scalar alert) {
+    const auto pairs = broad_phase_.pairs();
+    const std::size_t n = bodies_.size();
+    const std::size_t pair_chunks = chunk_count(pairs.size()), chunks = pair_chunks + chunk_count(n);
+    chunk_detected_.resize(chunks);
+    MOREAU_OMP(parallel for schedule(static) if (pairs.size() > parallel_minimum))
+    for (std::size_t ch = 0; ch < chunks; ++ch) {
+      auto& out = chunk_detected_[ch];
+      out.clear();
+      if (ch < pair_chunks) {
+        const std::size_t last = std::min(pairs.size(), (ch + 1) * parallel_chunk);
+        for (std::size_t k = ch * parallel_chunk; k < last; ++k) {
+          const auto [i, j] = pairs[k];
+          if (auto g = contact::collide_spheres(x[i], radii_[i], x[j], radii_[j], alert)) out.push_back({i, j, *g});
+        }
+      } else {
+        const std::size_t first = (ch - pair_chunks) * parallel_chunk, last = std::min(n, first + parallel_chunk);
+        for (std::size_t i = first; i < last; ++i) detect_walls(x, static_cast<std::uint32_t>(i), alert, out);
+      }
     }
+    std::vector<std::size_t> offset(chunks + 1, 0);
+    for (std::size_t ch = 0; ch < chunks; ++ch) offset[ch + 1] = offset[ch] + chunk_detected_[ch].size();
+    detected_.resize(offset[chunks]);
+    MOREAU_OMP(parallel for schedule(static) if (pairs.size() > parallel_minimum))
+    for (std::size_t ch = 0; ch < chunks; ++ch)
+      std::copy(chunk_detected_[ch].begin(), chunk_detected_[ch].end(), detected_.begin() + std::ptrdiff_t(offset[ch]));
   }
 
   // The memory of contact (a, partner); `rank` its place among a's contacts of this step.
@@ -924,6 +978,7 @@ template <class Config> class world {
     velocity_.resize(n + 1);
     const vec3<scalar> dv = dt * def_.gravity;
     if constexpr (drag_type::enabled) {
+      MOREAU_OMP(parallel for schedule(static) if (n > parallel_minimum))
       for (std::size_t i = 0; i < n; ++i) {
         const vec3<double> v = drag_type::velocity_after(
             bodies_.velocity[i].template cast<double>(), bodies_.position[i].template cast<double>(),
@@ -931,6 +986,7 @@ template <class Config> class world {
         velocity_[i] = v.template cast<scalar>() + dv;
       }
     } else {
+      MOREAU_OMP(parallel for schedule(static) if (n > parallel_minimum))
       for (std::size_t i = 0; i < n; ++i) velocity_[i] = bodies_.velocity[i] + dv;
     }
     velocity_[n].setZero();
@@ -951,13 +1007,19 @@ template <class Config> class world {
     double inv_dt;
     scalar warm_scale;
   };
-  assembly_start start_assembly(scalar dt) {
-    records_.clear();
-    info_.clear();
+  assembly_start start_assembly(scalar dt, bool clear_records = true) {
+    if (clear_records) {
+      records_.clear();
+      info_.clear();
+    }
     return {static_cast<std::uint32_t>(bodies_.size()), 1.0 / double(dt), last_dt_ > 0 ? dt / last_dt_ : scalar(1)};
   }
 
   void assemble(scalar dt) {
+    if constexpr (is_coloured) {
+      assemble_coloured(dt);
+      return;
+    }
     const auto [wall_body, inv_dt, warm_scale] = start_assembly(dt);
     free_velocity_squared_sum_ = 0;
     // Two views of the bodies: `free_view` (the velocities before any impulse) gives q_α, and
@@ -966,11 +1028,8 @@ template <class Config> class world {
     // reading them again (at 1e5 bodies that pass was 1e6 cache lines from memory a step).
     // Only their body spans are used here (records_ grows below): no contact span to go stale.
     contact::contact_problem<record_type> problem{{}, {}, velocity_, {}};
-    contact::contact_problem<record_type> free_view{{}, {}, free_body_velocity_, {}};
-    if constexpr (record_type::has_levers) {
-      problem.spin = spin_;
-      free_view.spin = free_spin_;
-    }
+    const contact::contact_problem<record_type> free_view = free_velocity_view();
+    if constexpr (record_type::has_levers) problem.spin = spin_;
     // Past one tile the shuffle sorted the contacts by body: each record leaves its memory at its
     // slot in that order (lay_out_memory), a slot the law leaves out is marked empty, and
     // detected_ stays in place, read through the shuffle's order at random places of a tile,
@@ -984,21 +1043,8 @@ template <class Config> class world {
         body_start = shuffle_contacts_.body_start();
         order = shuffle_contacts_.order();
       }
-    // Coloured: the records follow the colouring's groups; group_start_ counts the records kept.
-    std::span<const std::uint32_t> group_of_order;
-    std::size_t next_group = 0;
-    if constexpr (is_coloured) {
-      order = colouring_.order();
-      group_of_order = colouring_.group_start();
-      group_start_.clear();
-    }
     const std::size_t detected = detected_.size();
     for (std::size_t i = 0; i < detected; ++i) {
-      if constexpr (is_coloured)
-        while (next_group + 1 < group_of_order.size() && group_of_order[next_group] == i) {
-          group_start_.push_back(static_cast<std::uint32_t>(records_.size()));
-          ++next_group;
-        }
       if (!order.empty() && i + 2 * prefetch_ahead < detected) {
         const detected_contact* ahead = detected_.data() + order[i + 2 * prefetch_ahead];
         prefetch_for_read(ahead);
@@ -1016,68 +1062,181 @@ template <class Config> class world {
         prefetch_for_read(reinterpret_cast<const char*>(next) + sizeof(previous_contact) - 1);
       }
       const detected_contact& d = order.empty() ? detected_[i] : detected_[order[i]];
-      const bool is_wall = (d.partner & wall_bit) != 0;
-      const std::uint32_t a = d.a;
-      const std::uint32_t b = is_wall ? wall_body : d.partner;
-      const auto& g = d.geometry;
-      const std::uint32_t mat_b = is_wall ? walls_.material_of(d.partner) : bodies_.material[b];
-      const auto& pair = materials_.pair(bodies_.material[a], mat_b);
-      // Relative normal velocity at the start of the step (for Newton restitution).
-      const vec3<scalar> vb = is_wall ? vec3<scalar>::Zero() : bodies_.velocity[b];
-      const double u_n_begin = double((bodies_.velocity[a] - vb).dot(g.normal));
-      double bias = 0;
-      if (!law::normal_bias(pair, def_.contact_law, double(g.gap), u_n_begin, inv_dt, bias)) {
+      const std::uint32_t rank = body_slot.empty() ? 0 : body_slot[i] - body_start[d.a];
+      record_type c{};
+      info_type info{};
+      double q2 = 0;
+      if (!make_record(d, rank, {wall_body, inv_dt, warm_scale}, free_view, c, info, q2)) {
         if (!body_slot.empty()) unused_slots_.push_back(body_slot[i]);
         continue;
       }
-
-      record_type c{};
-      c.a = a;
-      c.b = b;
-      c.normal = g.normal;
-      c.inverse_mass_a = bodies_.inverse_mass[a];
-      c.inverse_mass_b = is_wall ? scalar(0) : bodies_.inverse_mass[b];
-      const scalar w_n = c.inverse_mass_a + c.inverse_mass_b;
-      c.inverse_w_n = scalar(1) / w_n;
-      c.bias = scalar(bias);
-      const std::uint32_t rank = body_slot.empty() ? 0 : body_slot[i] - body_start[a];
-      const previous_contact* prev = find_previous(a, d.partner, rank);
-      if constexpr (record_type::has_tangent) {
-        c.tangent.t = continued_tangent(prev, g.normal);
-        c.tangent.friction = scalar(law::friction_of(pair));
-        scalar w_t = w_n;
-        if constexpr (record_type::has_levers) {
-          const scalar ia = bodies_.inverse_inertia[a];
-          const scalar ib = is_wall ? scalar(0) : bodies_.inverse_inertia[b];
-          c.levers = {g.lever_a, g.lever_b, ia * g.lever_a, ib * g.lever_b};
-          w_t += g.lever_a * g.lever_a * ia + g.lever_b * g.lever_b * ib;
-        }
-        c.tangent.inverse_w_t = scalar(1) / w_t;
-        c.impulse = prev ? impulse_type(warm_scale * prev->memory.impulse) : impulse_type::Zero();
-      } else {
-        c.impulse = prev ? warm_scale * prev->memory.impulse : scalar(0);
-      }
       records_.push_back(c);
       if (!body_slot.empty()) memory_slot_.push_back(body_slot[i]);
-      const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);
-      info_.push_back({a, d.partner, g.gap, r_local});
-      // q_α = H_αᵀ v_free + bias e_N, from the velocities before any impulse.
-      impulse_type q = free_view.local_velocity(c);
-      if constexpr (record_type::has_tangent) q[0] += c.bias; else q += c.bias;
-      // Only Σ‖q_α‖² is kept (the checks' scale of the natural map), not q_α: at 1e5 bodies
-      // that array (8 MB) was one more stream written here and read by every check.
-      if constexpr (record_type::has_tangent)
-        free_velocity_squared_sum_ += double(q.squaredNorm());
-      else
-        free_velocity_squared_sum_ += double(q * q);
+      info_.push_back(info);
+      free_velocity_squared_sum_ += q2;
       problem.apply_impulse(c, c.impulse);  // warm start into the accumulators
     }
-    if constexpr (is_coloured) {
-      while (next_group + 1 < group_of_order.size()) {  // groups at the end, with no records
-        group_start_.push_back(static_cast<std::uint32_t>(records_.size()));
-        ++next_group;
+  }
+
+  // The view of the free velocities (before any impulse) that q_α is computed from.
+  [[nodiscard]] contact::contact_problem<record_type> free_velocity_view() noexcept {
+    contact::contact_problem<record_type> free_view{{}, {}, free_body_velocity_, {}};
+    if constexpr (record_type::has_levers) free_view.spin = free_spin_;
+    return free_view;
+  }
+
+  // Record and info of detected contact d, `rank` its place among its body's contacts this step
+  // (for the memory lookup), and ‖q_α‖² (q_α = H_αᵀ v_free + bias e_N, from the velocities
+  // before any impulse): false when the law leaves the contact out. Reads only.
+  bool make_record(const detected_contact& d, std::uint32_t rank, const assembly_start& start,
+                   const contact::contact_problem<record_type>& free_view, record_type& c, info_type& info,
+                   double& q2) const {
+    const bool is_wall = (d.partner & wall_bit) != 0;
+    const std::uint32_t a = d.a;
+    const std::uint32_t b = is_wall ? start.wall_body : d.partner;
+    const auto& g = d.geometry;
+    const auto& pair = materials_.pair(bodies_.material[a], is_wall ? walls_.material_of(d.partner) : bodies_.material[b]);
+    double bias = 0;
+    if (!normal_bias_of(d, start, bias)) return false;
+
+    c.a = a;  // every field of c is set below
+    c.b = b;
+    c.normal = g.normal;
+    c.inverse_mass_a = bodies_.inverse_mass[a];
+    c.inverse_mass_b = is_wall ? scalar(0) : bodies_.inverse_mass[b];
+    const scalar w_n = c.inverse_mass_a + c.inverse_mass_b;
+    c.inverse_w_n = scalar(1) / w_n;
+    c.bias = scalar(bias);
+    const previous_contact* prev = find_previous(a, d.partner, rank);
+    const scalar warm_scale = start.warm_scale;
+    if constexpr (record_type::has_tangent) {
+      c.tangent.t = continued_tangent(prev, g.normal);
+      c.tangent.friction = scalar(law::friction_of(pair));
+      scalar w_t = w_n;
+      if constexpr (record_type::has_levers) {
+        const scalar ia = bodies_.inverse_inertia[a];
+        const scalar ib = is_wall ? scalar(0) : bodies_.inverse_inertia[b];
+        c.levers = {g.lever_a, g.lever_b, ia * g.lever_a, ib * g.lever_b};
+        w_t += g.lever_a * g.lever_a * ia + g.lever_b * g.lever_b * ib;
       }
-      group_start_.push_back(static_cast<std::uint32_t>(records_.size()));
+      c.tangent.inverse_w_t = scalar(1) / w_t;
+      c.impulse = prev ? impulse_type(warm_scale * prev->memory.impulse) : impulse_type::Zero();
+    } else {
+      c.impulse = prev ? warm_scale * prev->memory.impulse : scalar(0);
+    }
+    const scalar r_local = is_wall ? radii_[a] : std::min(radii_[a], radii_[b]);
+    info = {a, d.partner, g.gap, r_local};
+    impulse_type q = free_view.local_velocity(c);
+    if constexpr (record_type::has_tangent) q[0] += c.bias; else q += c.bias;
+    // Only Σ‖q_α‖² is kept (the checks' scale of the natural map), not q_α: at 1e5 bodies
+    // that array (8 MB) was one more stream written here and read by every check.
+    if constexpr (record_type::has_tangent)
+      q2 = double(q.squaredNorm());
+    else
+      q2 = double(q * q);
+    return true;
+  }
+
+  // Whether the law keeps detected contact d this step, and its Signorini bias.
+  bool normal_bias_of(const detected_contact& d, const assembly_start& start, double& bias) const {
+    const bool is_wall = (d.partner & wall_bit) != 0;
+    const std::uint32_t b = is_wall ? start.wall_body : d.partner;
+    const std::uint32_t mat_b = is_wall ? walls_.material_of(d.partner) : bodies_.material[b];
+    const auto& pair = materials_.pair(bodies_.material[d.a], mat_b);
+    // Relative normal velocity at the start of the step (for Newton restitution).
+    const vec3<scalar> vb = is_wall ? vec3<scalar>::Zero() : bodies_.velocity[b];
+    const double u_n_begin = double((bodies_.velocity[d.a] - vb).dot(d.geometry.normal));
+    return law::normal_bias(pair, def_.contact_law, double(d.geometry.gap), u_n_begin, start.inv_dt, bias);
+  }
+  bool kept_by_law(const detected_contact& d, const assembly_start& start) const {
+    double bias = 0;
+    return normal_bias_of(d, start, bias);
+  }
+
+  // The coloured order's assembly, in parallel and the same for any thread count: over fixed
+  // chunks of the colouring's order, first which contacts the law keeps (kept_) and how many
+  // per chunk, then each chunk's records made in place (make_record reads only), Σ‖q_α‖² added
+  // chunk by chunk in order, and the warm start applied colour by colour (a colour's contacts
+  // share no body but the static slot). Read in colour order, each thread writes one range of
+  // records; read in detection order and written at their colour places, the two threads' records
+  // shared cache lines (bench_threads 1e4: the step 1.33x faster on 2 threads instead of 1.70x).
+  void assemble_coloured(scalar dt) {
+    // The records are overwritten in place: a resize from 0 would first zero them all, on one
+    // thread (5 MB a step at 1e4 bodies).
+    const assembly_start start = start_assembly(dt, false);
+    const contact::contact_problem<record_type> free_view = free_velocity_view();
+    const std::span<const std::uint32_t> order = colouring_.order();
+    const std::span<const std::uint32_t> groups = colouring_.group_start();
+    const std::size_t m = order.size(), chunks = chunk_count(m);
+    kept_.resize(m);
+    std::vector<std::size_t> offset(chunks + 1, 0);
+    std::vector<double> chunk_q2(chunks, 0.0);
+    MOREAU_OMP(parallel if (m > parallel_minimum))
+    {
+      MOREAU_OMP(for schedule(static))
+      for (std::size_t ch = 0; ch < chunks; ++ch) {
+        std::size_t count = 0;
+        const std::size_t last = std::min(m, (ch + 1) * parallel_chunk);
+        for (std::size_t i = ch * parallel_chunk; i < last; ++i) {
+          kept_[i] = kept_by_law(detected_[order[i]], start);
+          count += kept_[i];
+        }
+        offset[ch + 1] = count;
+      }
+      MOREAU_OMP(single)
+      {
+        for (std::size_t ch = 0; ch < chunks; ++ch) offset[ch + 1] += offset[ch];
+        records_.resize(offset[chunks]);
+        info_.resize(offset[chunks]);
+      }
+      MOREAU_OMP(for schedule(static))
+      for (std::size_t ch = 0; ch < chunks; ++ch) {
+        std::size_t k = offset[ch];
+        double q2_sum = 0;
+        const std::size_t last = std::min(m, (ch + 1) * parallel_chunk);
+        for (std::size_t i = ch * parallel_chunk; i < last; ++i) {
+          if (!kept_[i]) continue;
+          double q2 = 0;
+          make_record(detected_[order[i]], 0, start, free_view, records_[k], info_[k], q2);
+          q2_sum += q2;
+          ++k;
+        }
+        chunk_q2[ch] = q2_sum;
+      }
+    }
+    free_velocity_squared_sum_ = 0;
+    for (const double q2 : chunk_q2) free_velocity_squared_sum_ += q2;
+    // Each group's first record: the records kept before its first position in the order.
+    group_start_.clear();
+    std::size_t kept_before = 0, position = 0;
+    for (std::size_t g = 0; g + 1 < groups.size(); ++g) {
+      for (; position < groups[g]; ++position) kept_before += kept_[position];
+      group_start_.push_back(static_cast<std::uint32_t>(kept_before));
+    }
+    group_start_.push_back(static_cast<std::uint32_t>(records_.size()));
+    // The memory for the next step in body order (lay_out_memory): record k leaves it at slot
+    // memory_slot_[k], so the next lookups read a body's few entries side by side instead of one
+    // random entry of the whole memory each (at 1e5 bodies, a cache miss per contact).
+    memory_body_start_.assign(bodies_.size() + 1, 0);
+    for (const record_type& c : records_) ++memory_body_start_[c.a + 1];
+    for (std::size_t i = 1; i <= bodies_.size(); ++i) memory_body_start_[i] += memory_body_start_[i - 1];
+    memory_slot_.resize(records_.size());
+    {
+      std::vector<std::uint32_t>& next = memory_next_slot_;
+      next.assign(memory_body_start_.begin(), memory_body_start_.end() - 1);
+      for (std::size_t k = 0; k < records_.size(); ++k) memory_slot_[k] = next[records_[k].a]++;
+    }
+    // The warm start into the accumulators, colour by colour; the serial group last, in order.
+    contact::contact_problem<record_type> problem{records_, {}, velocity_, {}};
+    if constexpr (record_type::has_levers) problem.spin = spin_;
+    for (std::size_t g = 0; g + 1 < group_start_.size(); ++g) {
+      const std::size_t first = group_start_[g], last = group_start_[g + 1];
+      if (g + 2 == group_start_.size()) {
+        for (std::size_t k = first; k < last; ++k) problem.apply_impulse(records_[k], records_[k].impulse);
+      } else {
+        MOREAU_OMP(parallel for schedule(static) if (m > parallel_minimum && last - first > 1024))
+        for (std::size_t k = first; k < last; ++k) problem.apply_impulse_in_colour(records_[k], records_[k].impulse);
+      }
     }
   }
 
@@ -1088,6 +1247,10 @@ template <class Config> class world {
   // `shuffle_tile` contacts, or a fixed order), indexed by index_previous() at the next step.
   // In body order the lookup reads neighbouring entries, not a random one of the whole memory.
   void lay_out_memory() {
+    if constexpr (is_coloured) {
+      memory_.lay_out_by_body(memory_body_start_, records_.size(), {});
+      return;
+    }
     if constexpr (solver_type::order::is_shuffled) {
       if (shuffle_contacts_.sorted_by_body()) {
         memory_.lay_out_by_body(shuffle_contacts_.body_start(), detected_.size(), unused_slots_);
@@ -1510,8 +1673,14 @@ template <class Config> class world {
   struct colouring_tag {};
   MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, solvers::order::contact_colouring, colouring_tag> colouring_;
   MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, std::vector<std::uint32_t>, colouring_tag> group_start_;
+  // Which positions of the colouring's order the law keeps (the coloured assembly).
+  MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, std::vector<std::uint8_t>, colouring_tag> kept_;
+  // The coloured world's memory layout by body: each body's first slot, and the next free one.
+  MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, std::vector<std::uint32_t>, colouring_tag> memory_body_start_;
+  MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, std::vector<std::uint32_t>, colouring_tag> memory_next_slot_;
   std::vector<record_type> records_;
   std::vector<info_type> info_;
+  std::vector<std::vector<detected_type>> chunk_detected_;  // detect_in_chunks' buffers
   double free_velocity_squared_sum_ = 0;  // Σ_α ‖q_α‖² of the last assembly
   std::vector<vec3<scalar>> velocity_;
   std::vector<vec3<scalar>> spin_;

@@ -313,7 +313,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     std::vector<measure_sums> partial(chunk_count(n));
     bool converged = false;
     std::chrono::steady_clock::time_point t_check;
-    MOREAU_OMP(parallel)
+    MOREAU_OMP(parallel if (n > parallel_minimum))
     {
       for (int block = 0; block < params.max_checks; ++block) {
         const int sweeps = block == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;

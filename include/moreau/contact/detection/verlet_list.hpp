@@ -55,6 +55,9 @@ template <class Grid = uniform_grid> class verlet_list {
     for (const auto& [i, j] : pairs_) fn(i, j);
   }
 
+  /// The listed pairs, in the order for_each_candidate_pair gives them (a caller can split them).
+  [[nodiscard]] std::span<const std::pair<std::uint32_t, std::uint32_t>> pairs() const noexcept { return pairs_; }
+
   [[nodiscard]] std::uint64_t builds() const noexcept { return builds_; }   ///< list builds so far [-]
   [[nodiscard]] std::uint64_t queries() const noexcept { return queries_; } ///< rebuild() calls so far [-]
   [[nodiscard]] std::size_t size() const noexcept { return pairs_.size(); } ///< listed pairs [-]
