@@ -50,8 +50,8 @@ inline void set_threads(int threads) noexcept {
 inline constexpr std::size_t parallel_chunk = 2048;
 
 /// Below this many items a loop stays on one thread: a parallel region and its barriers cost
-/// microseconds, more than a short loop (bench_threads: a 1e3 bed, 3 226 contacts, stepped 10 %
-/// slower on 2 threads than on 1). Only speed depends on it, never a number.
+/// microseconds, more than a short loop (benchmarks/README.md, "Threads"). Only speed depends
+/// on it, never a number.
 inline constexpr std::size_t parallel_minimum = 8192;
 
 [[nodiscard]] constexpr std::size_t chunk_count(std::size_t n) noexcept {

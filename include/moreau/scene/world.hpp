@@ -1158,11 +1158,11 @@ template <class Config> class world {
   // per chunk, then each chunk's records made in place (make_record reads only), Σ‖q_α‖² added
   // chunk by chunk in order, and the warm start applied colour by colour (a colour's contacts
   // share no body but the static slot). Read in colour order, each thread writes one range of
-  // records; read in detection order and written at their colour places, the two threads' records
-  // shared cache lines (bench_threads 1e4: the step 1.33x faster on 2 threads instead of 1.70x).
+  // records (read in detection order and written at their colour places, the threads' records
+  // share cache lines: benchmarks/README.md, "Threads").
   void assemble_coloured(scalar dt) {
     // The records are overwritten in place: a resize from 0 would first zero them all, on one
-    // thread (5 MB a step at 1e4 bodies).
+    // thread.
     const assembly_start start = start_assembly(dt, false);
     const contact::contact_problem<record_type> free_view = free_velocity_view();
     const std::span<const std::uint32_t> order = colouring_.order();
