@@ -48,7 +48,7 @@ function(moreau_add_catch_binary folder target prefix cost)
   # share (Catch2, Eigen, the world's instantiations). Under the sanitizers 4 physics files
   # took 236 s of CPU one by one and 60 s as one unit.
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${MOREAU_TEST_UNITY_BATCH})
-  catch_discover_tests(${target} TEST_PREFIX "${prefix}" PROPERTIES COST ${cost})
+  catch_discover_tests(${target} TEST_PREFIX "${prefix}" PROPERTIES COST ${cost} ${ARGN})
 endfunction()
 
 moreau_add_catch_binary(unit moreau_unit_tests "unit." 1)
@@ -58,7 +58,9 @@ moreau_add_catch_binary(physics moreau_physics_tests "physics." 10)
 moreau_add_catch_binary(golden moreau_golden_tests "golden." 60)
 # The same numbers on any number of threads: only an OpenMP build has threads to compare.
 if(MOREAU_ENABLE_OPENMP)
-  moreau_add_catch_binary(threads moreau_thread_tests "threads." 10)
+  # One at a time, the threads yielding when idle: each case runs up to 3 threads on this 2-core
+  # machine, and two cases side by side with spinning threads ran several times slower.
+  moreau_add_catch_binary(threads moreau_thread_tests "threads." 10 RUN_SERIAL TRUE ENVIRONMENT OMP_WAIT_POLICY=passive)
 endif()
 # restart/: checkpoint, then restart in a new process, against one run (io/checkpoint.hpp).
 add_executable(moreau_restart_run restart/restart_run.cpp)
