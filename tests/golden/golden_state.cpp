@@ -129,5 +129,7 @@ TEST_CASE("golden state: the default AWJ run (h = 10 mm, Cv = 0, 4 mm column, se
               r.profile.mean_force, r.fit.gaussian_radius, r.fit.peak_pressure, run.sensor->step_count(),
               std::uint64_t(run.flight.iterations));
   report("awj_default", h.value());
+  // 2026-12-22: the jet's Verlet list orders each step's contacts by (i, j) instead of the grid's
+  // walk; the 10-seed ensemble moved within 1.4 standard errors (benchmarks/README.md, AWJ demo).
   CHECK(h.value() == 0x6e24c5cffd0dfa32ull);
 }

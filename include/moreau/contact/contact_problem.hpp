@@ -71,37 +71,25 @@ template <class Record> struct contact_problem {
     return (velocity[c.a] - velocity[c.b]).dot(c.normal);
   }
 
-  /// v += M⁻¹ H_α Δp for both bodies of the contact.
+  /// v += M⁻¹ H_α Δp for both bodies of the contact. InColour: not for the static slot, which
+  /// only ever adds 0; the contacts of one colour share no body but that slot, so they can be
+  /// applied by several threads at once.
+  template <bool InColour = false>
   MOREAU_FORCE_INLINE void apply_impulse(const Record& c, const impulse_type& dp) const noexcept {
+    const bool to_b = !InColour || c.b + 1 != velocity.size();
     if constexpr (has_tangent) {
       const vec3<scalar> s = c.second_tangent();
       const vec3<scalar> P = dp[0] * c.normal + dp[1] * c.tangent.t + dp[2] * s;
       velocity[c.a] += c.inverse_mass_a * P;
-      velocity[c.b] -= c.inverse_mass_b * P;
+      if (to_b) velocity[c.b] -= c.inverse_mass_b * P;
       if constexpr (has_spin) {
         const vec3<scalar> nxP = dp[1] * s - dp[2] * c.tangent.t;
         spin[c.a] -= c.levers.spin_a * nxP;
-        spin[c.b] -= c.levers.spin_b * nxP;
+        if (to_b) spin[c.b] -= c.levers.spin_b * nxP;
       }
     } else {
       velocity[c.a] += (c.inverse_mass_a * dp) * c.normal;
-      velocity[c.b] -= (c.inverse_mass_b * dp) * c.normal;
-    }
-  }
-
-  /// apply_impulse without the static slot's update, which adds 0: the contacts of one colour
-  /// share no body but that slot, so they can be applied by several threads at once.
-  MOREAU_FORCE_INLINE void apply_impulse_in_colour(const Record& c, const impulse_type& dp) const noexcept {
-    if (c.b + 1 != velocity.size()) {
-      apply_impulse(c, dp);
-      return;
-    }
-    if constexpr (has_tangent) {
-      const vec3<scalar> s = c.second_tangent();
-      velocity[c.a] += c.inverse_mass_a * (dp[0] * c.normal + dp[1] * c.tangent.t + dp[2] * s);
-      if constexpr (has_spin) spin[c.a] -= c.levers.spin_a * (dp[1] * s - dp[2] * c.tangent.t);
-    } else {
-      velocity[c.a] += (c.inverse_mass_a * dp) * c.normal;
+      if (to_b) velocity[c.b] -= (c.inverse_mass_b * dp) * c.normal;
     }
   }
 };

@@ -58,4 +58,13 @@ inline constexpr std::size_t parallel_minimum = 8192;
   return (n + parallel_chunk - 1) / parallel_chunk;
 }
 
+/// Items [first, last) of chunk `chunk` of n items.
+struct chunk_bounds {
+  std::size_t first, last;
+};
+[[nodiscard]] constexpr chunk_bounds chunk_of(std::size_t chunk, std::size_t n) noexcept {
+  const std::size_t first = chunk * parallel_chunk;
+  return {first, n < first + parallel_chunk ? n : first + parallel_chunk};
+}
+
 }  // namespace moreau

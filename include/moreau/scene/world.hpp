@@ -714,14 +714,14 @@ template <class Config> class world {
     // for spheres tiled by body), then last step's contacts indexed by body for the warm start.
     void match() {
       if constexpr (solver_type::order::is_shuffled) {
-        split_mix64 rng(w_.def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (w_.step_count_ + 1)));
+        split_mix64 rng = w_.order_rng();
         if constexpr (has_polyhedra)
           moreau::shuffle(w_.detected_.begin(), w_.detected_.size(), rng);
         else
           w_.shuffle_contacts_(w_.detected_, w_.bodies_.size(), [](const detected_type& d) { return d.a; }, rng);
       }
       if constexpr (is_coloured) {
-        split_mix64 rng(w_.def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (w_.step_count_ + 1)));
+        split_mix64 rng = w_.order_rng();
         const auto& d = w_.detected_;
         w_.colouring_(d.size(), w_.bodies_.size(), [&](std::size_t k, std::uint32_t& a, std::uint32_t& b) {
           a = d[k].a;
@@ -797,11 +797,12 @@ template <class Config> class world {
         // On all threads: fixed chunks, their sums added in order (the same for any thread count).
         const problem_type problem = w_.problem();
         const std::size_t m = w_.records_.size(), chunks = chunk_count(m);
-        std::vector<interpenetration_sums> part(chunks);
+        std::vector<interpenetration_sums>& part = w_.chunk_interpenetration_;
+        part.assign(chunks, {});
         MOREAU_OMP(parallel for schedule(static) if (m > parallel_minimum))
         for (std::size_t ch = 0; ch < chunks; ++ch) {
-          const std::size_t last = std::min(m, (ch + 1) * parallel_chunk);
-          for (std::size_t k = ch * parallel_chunk; k < last; ++k)
+          const auto [first, last] = chunk_of(ch, m);
+          for (std::size_t k = first; k < last; ++k)
             w_.measure_and_remember(k, problem.normal_velocity(w_.records_[k]), dt, theta, part[ch]);
         }
         for (const interpenetration_sums& p : part) {
@@ -889,6 +890,12 @@ template <class Config> class world {
     }
   }
 
+  // The random stream of this step's contact order: from the solver seed and the step count, so a
+  // restart draws the same order without any state of its own.
+  [[nodiscard]] split_mix64 order_rng() const noexcept {
+    return split_mix64(def_.solver.seed ^ (0x9E3779B97F4A7C15ull * (step_count_ + 1)));
+  }
+
   // Last step's contacts indexed by body a for this step's lookup (contact/contact_set.hpp).
   void index_previous() {
     memory_.index(bodies_.size());
@@ -947,17 +954,18 @@ template <class Config> class world {
       auto& out = chunk_detected_[ch];
       out.clear();
       if (ch < pair_chunks) {
-        const std::size_t last = std::min(pairs.size(), (ch + 1) * parallel_chunk);
-        for (std::size_t k = ch * parallel_chunk; k < last; ++k) {
+        const auto [first, last] = chunk_of(ch, pairs.size());
+        for (std::size_t k = first; k < last; ++k) {
           const auto [i, j] = pairs[k];
           if (auto g = contact::collide_spheres(x[i], radii_[i], x[j], radii_[j], alert)) out.push_back({i, j, *g});
         }
       } else {
-        const std::size_t first = (ch - pair_chunks) * parallel_chunk, last = std::min(n, first + parallel_chunk);
+        const auto [first, last] = chunk_of(ch - pair_chunks, n);
         for (std::size_t i = first; i < last; ++i) detect_walls(x, static_cast<std::uint32_t>(i), alert, out);
       }
     }
-    std::vector<std::size_t> offset(chunks + 1, 0);
+    std::vector<std::size_t>& offset = chunk_offset_;
+    offset.assign(chunks + 1, 0);
     for (std::size_t ch = 0; ch < chunks; ++ch) offset[ch + 1] = offset[ch] + chunk_detected_[ch].size();
     detected_.resize(offset[chunks]);
     MOREAU_OMP(parallel for schedule(static) if (pairs.size() > parallel_minimum))
@@ -1095,9 +1103,9 @@ template <class Config> class world {
     const std::uint32_t a = d.a;
     const std::uint32_t b = is_wall ? start.wall_body : d.partner;
     const auto& g = d.geometry;
-    const auto& pair = materials_.pair(bodies_.material[a], is_wall ? walls_.material_of(d.partner) : bodies_.material[b]);
+    const auto& pair = material_pair_of(d);
     double bias = 0;
-    if (!normal_bias_of(d, start, bias)) return false;
+    if (!normal_bias_of(d, pair, start, bias)) return false;
 
     c.a = a;  // every field of c is set below
     c.b = b;
@@ -1128,8 +1136,8 @@ template <class Config> class world {
     info = {a, d.partner, g.gap, r_local};
     impulse_type q = free_view.local_velocity(c);
     if constexpr (record_type::has_tangent) q[0] += c.bias; else q += c.bias;
-    // Only Σ‖q_α‖² is kept (the checks' scale of the natural map), not q_α: at 1e5 bodies
-    // that array (8 MB) was one more stream written here and read by every check.
+    // Only Σ‖q_α‖² is kept (the checks' scale of the natural map), not q_α: that array was one
+    // more stream written here and read by every check.
     if constexpr (record_type::has_tangent)
       q2 = double(q.squaredNorm());
     else
@@ -1137,20 +1145,23 @@ template <class Config> class world {
     return true;
   }
 
-  // Whether the law keeps detected contact d this step, and its Signorini bias.
-  bool normal_bias_of(const detected_contact& d, const assembly_start& start, double& bias) const {
+  // The material pair of detected contact d.
+  [[nodiscard]] const auto& material_pair_of(const detected_contact& d) const {
     const bool is_wall = (d.partner & wall_bit) != 0;
-    const std::uint32_t b = is_wall ? start.wall_body : d.partner;
-    const std::uint32_t mat_b = is_wall ? walls_.material_of(d.partner) : bodies_.material[b];
-    const auto& pair = materials_.pair(bodies_.material[d.a], mat_b);
+    return materials_.pair(bodies_.material[d.a], is_wall ? walls_.material_of(d.partner) : bodies_.material[d.partner]);
+  }
+  // Whether the law keeps detected contact d this step, and its Signorini bias.
+  template <class Pair>
+  bool normal_bias_of(const detected_contact& d, const Pair& pair, const assembly_start& start, double& bias) const {
+    const bool is_wall = (d.partner & wall_bit) != 0;
     // Relative normal velocity at the start of the step (for Newton restitution).
-    const vec3<scalar> vb = is_wall ? vec3<scalar>::Zero() : bodies_.velocity[b];
+    const vec3<scalar> vb = is_wall ? vec3<scalar>::Zero() : bodies_.velocity[d.partner];
     const double u_n_begin = double((bodies_.velocity[d.a] - vb).dot(d.geometry.normal));
     return law::normal_bias(pair, def_.contact_law, double(d.geometry.gap), u_n_begin, start.inv_dt, bias);
   }
   bool kept_by_law(const detected_contact& d, const assembly_start& start) const {
     double bias = 0;
-    return normal_bias_of(d, start, bias);
+    return normal_bias_of(d, material_pair_of(d), start, bias);
   }
 
   // The coloured order's assembly, in parallel and the same for any thread count: over fixed
@@ -1169,15 +1180,17 @@ template <class Config> class world {
     const std::span<const std::uint32_t> groups = colouring_.group_start();
     const std::size_t m = order.size(), chunks = chunk_count(m);
     kept_.resize(m);
-    std::vector<std::size_t> offset(chunks + 1, 0);
-    std::vector<double> chunk_q2(chunks, 0.0);
+    std::vector<std::size_t>& offset = chunk_offset_;
+    std::vector<double>& chunk_q2 = chunk_sum_;
+    offset.assign(chunks + 1, 0);
+    chunk_q2.assign(chunks, 0.0);
     MOREAU_OMP(parallel if (m > parallel_minimum))
     {
       MOREAU_OMP(for schedule(static))
       for (std::size_t ch = 0; ch < chunks; ++ch) {
         std::size_t count = 0;
-        const std::size_t last = std::min(m, (ch + 1) * parallel_chunk);
-        for (std::size_t i = ch * parallel_chunk; i < last; ++i) {
+        const auto [first, last] = chunk_of(ch, m);
+        for (std::size_t i = first; i < last; ++i) {
           kept_[i] = kept_by_law(detected_[order[i]], start);
           count += kept_[i];
         }
@@ -1193,8 +1206,8 @@ template <class Config> class world {
       for (std::size_t ch = 0; ch < chunks; ++ch) {
         std::size_t k = offset[ch];
         double q2_sum = 0;
-        const std::size_t last = std::min(m, (ch + 1) * parallel_chunk);
-        for (std::size_t i = ch * parallel_chunk; i < last; ++i) {
+        const auto [first, last] = chunk_of(ch, m);
+        for (std::size_t i = first; i < last; ++i) {
           if (!kept_[i]) continue;
           double q2 = 0;
           make_record(detected_[order[i]], 0, start, free_view, records_[k], info_[k], q2);
@@ -1235,7 +1248,7 @@ template <class Config> class world {
         for (std::size_t k = first; k < last; ++k) problem.apply_impulse(records_[k], records_[k].impulse);
       } else {
         MOREAU_OMP(parallel for schedule(static) if (m > parallel_minimum && last - first > 1024))
-        for (std::size_t k = first; k < last; ++k) problem.apply_impulse_in_colour(records_[k], records_[k].impulse);
+        for (std::size_t k = first; k < last; ++k) problem.template apply_impulse<true>(records_[k], records_[k].impulse);
       }
     }
   }
@@ -1680,7 +1693,11 @@ template <class Config> class world {
   MOREAU_NO_UNIQUE_ADDRESS present_if<is_coloured, std::vector<std::uint32_t>, colouring_tag> memory_next_slot_;
   std::vector<record_type> records_;
   std::vector<info_type> info_;
-  std::vector<std::vector<detected_type>> chunk_detected_;  // detect_in_chunks' buffers
+  // Per-chunk scratch of the parallel phases (core/parallel.hpp), kept from step to step.
+  std::vector<std::vector<detected_type>> chunk_detected_;
+  std::vector<std::size_t> chunk_offset_;
+  std::vector<double> chunk_sum_;
+  std::vector<interpenetration_sums> chunk_interpenetration_;
   double free_velocity_squared_sum_ = 0;  // Σ_α ‖q_α‖² of the last assembly
   std::vector<vec3<scalar>> velocity_;
   std::vector<vec3<scalar>> spin_;

@@ -269,7 +269,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   }
 
   /// One contact's local solve and update. InColour: the update leaves the static slot alone
-  /// (contact_problem::apply_impulse_in_colour), so contacts of one colour run on any thread.
+  /// (contact_problem::apply_impulse<true>), so contacts of one colour run on any thread.
   template <bool Relaxed, bool InColour, class Record, class T>
   MOREAU_FORCE_INLINE static void update_contact(const contact::contact_problem<Record>& problem, Record& c, T omega) {
     using impulse = typename Record::impulse_type;
@@ -288,10 +288,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     }
     const impulse dp = p - c.impulse;
     c.impulse = p;
-    if constexpr (InColour)
-      problem.apply_impulse_in_colour(c, dp);
-    else
-      problem.apply_impulse(c, dp);
+    problem.template apply_impulse<InColour>(c, dp);
   }
 
   /// The coloured order (order::coloured): the same blocks of sweeps and checks as solve(), the
@@ -310,7 +307,8 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
         problem.group_start.empty() ? std::span<const std::uint32_t>(whole) : problem.group_start;
     require(groups.size() >= 2 && groups.back() == n, "moreau::solvers::nonlinear_gauss_seidel",
             "a coloured problem's group starts must end at its size", groups.back());
-    std::vector<measure_sums> partial(chunk_count(n));
+    std::vector<measure_sums>& partial = chunk_sums_;
+    partial.assign(chunk_count(n), {});
     bool converged = false;
     std::chrono::steady_clock::time_point t_check;
     MOREAU_OMP(parallel if (n > parallel_minimum))
@@ -328,8 +326,8 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
         MOREAU_OMP(for schedule(static))
         for (std::size_t chunk = 0; chunk < partial.size(); ++chunk) {
           measure_sums s;
-          const std::size_t last = std::min(n, (chunk + 1) * parallel_chunk);
-          for (std::size_t k = chunk * parallel_chunk; k < last; ++k) add_measures(problem, k, no_visit{}, s);
+          const auto [first, last] = chunk_of(chunk, n);
+          for (std::size_t k = first; k < last; ++k) add_measures(problem, k, no_visit{}, s);
           partial[chunk] = s;
         }
         MOREAU_OMP(single)
@@ -381,6 +379,12 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       return math::project_onto_cone(vec3<T>(p), mu);
     }
   }
+
+  // A coloured solve's per-chunk check sums, kept from solve to solve (no allocation a step).
+  struct no_chunk_sums {};
+  MOREAU_NO_UNIQUE_ADDRESS mutable std::conditional_t<solvers::order::is_coloured_v<Order>, std::vector<measure_sums>,
+                                                      no_chunk_sums>
+      chunk_sums_;
 
   template <class V> static bool is_zero(const V& p) noexcept {
     if constexpr (std::is_arithmetic_v<V>) return p == V(0); else return p[0] == 0 && p[1] == 0 && p[2] == 0;

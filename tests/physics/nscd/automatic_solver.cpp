@@ -139,6 +139,7 @@ TEST_CASE("automatic: the mass-ratio stack hands over and every step converges",
   }
   CHECK(nlgs_unconverged >= 1);
   CHECK(automatic_unconverged == 0);
+  // Newton or ADMM may finish a handed-over step (finished_by), so any hand-over counts.
   CHECK(handed_over >= 1);
 }
 
