@@ -34,7 +34,8 @@ struct mixed_shapes : defaults<double> {
 };
 
 // `count` spheres of radius r(0.8 + 0.4 u) deposited in a cylinder on a floor (the geometric
-// deposit: each at its lowest stable spot), then `steps` free steps of dt under gravity.
+// deposit: each at its lowest stable spot), then `steps` free steps of dt under gravity. The
+// beds' values moved on 2026-12-23 with the deposit's search by radius classes (other centres).
 template <class World> std::uint64_t run_bed(World& w, std::size_t count, int steps, double dt, bool sort = true) {
   constexpr double r = 1e-3;
   const auto m = w.add_material({.density = 2500});
@@ -66,11 +67,11 @@ TEST_CASE("golden state: sphere beds of 1e3 and 1e4 bodies (defaults)", "[golden
   world<defaults<double>> small;
   const std::uint64_t h3 = run_bed(small, 1000, 200, 1e-4);
   report("spheres_1e3", h3);
-  CHECK(h3 == 0x2e73df05176a94f2ull);
+  CHECK(h3 == 0xc357bffa1febfc77ull);
   world<defaults<double>> large;
   const std::uint64_t h4 = run_bed(large, 10000, 20, 1e-4);
   report("spheres_1e4", h4);
-  CHECK(h4 == 0xbd029c7fa96487d8ull);
+  CHECK(h4 == 0x8b4a084eededcf98ull);
 }
 
 TEST_CASE("golden state: frictionless point masses, Hertz-Mindlin with velocity Verlet, mixed shapes", "[golden]") {
@@ -80,13 +81,13 @@ TEST_CASE("golden state: frictionless point masses, Hertz-Mindlin with velocity 
   world<frictionless_point_masses> point_masses;
   const std::uint64_t hf = run_bed(point_masses, 1000, 200, 1e-4);
   report("frictionless_1e3", hf);
-  CHECK(hf == 0x13f199370af625dbull);
+  CHECK(hf == 0x65c1e60a5851b782ull);
 
   world<hertz_verlet> dem{{.contact_law = {.young_modulus = 1e8, .poisson_ratio = 0.3, .friction = 0.4,
                                            .restitution = 0.3}}};
   const std::uint64_t hh = run_bed(dem, 500, 400, 2e-6);
   report("hertz_verlet_500", hh);
-  CHECK(hh == 0xc3b9f1f286958a75ull);
+  CHECK(hh == 0x75d963b94b64f9e9ull);
 
   // Spheres and polyhedra: grains dropped into a box of spheres.
   world<mixed_shapes> mixed;
@@ -131,5 +132,7 @@ TEST_CASE("golden state: the default AWJ run (h = 10 mm, Cv = 0, 4 mm column, se
   report("awj_default", h.value());
   // 2026-12-22: the jet's Verlet list orders each step's contacts by (i, j) instead of the grid's
   // walk; the 10-seed ensemble moved within 1.4 standard errors (benchmarks/README.md, AWJ demo).
-  CHECK(h.value() == 0x6e24c5cffd0dfa32ull);
+  // 2026-12-23: the deposit's search by radius classes places the sample's beads differently;
+  // the 10-seed ensemble moved within 0.5 standard errors (benchmarks/README.md, deposit).
+  CHECK(h.value() == 0x57207161491dff78ull);
 }

@@ -105,15 +105,17 @@ TEST_CASE("the jet's impulse on the target is its momentum at arrival, and falls
 // scatters widely: over seeds 1–12 one run's balance spread 0.81–1.35 (mean 0.97, SD 0.14), so
 // the mean of three has a standard error of 0.08, and the bounds are 4 of them around 1. The
 // canon left in place over the target (--canon-in-flight 1 with a one-bead slit) clogs: F fell
-// below 5 N within 10 µs, a balance near 0.1. The target field VTK series has one file per
-// written step plus the window.
+// below 5 N within 10 µs, a balance near 0.1. The steady window lasts (0.36–0.81) × the
+// formation time over seeds 1–12 (mean 0.61, SD 0.13, measured with two deposit searches, 24
+// runs): the mean of three has a standard error of 0.073, and its bound, 0.3, is 4 of them below
+// the mean. The target field VTK series has one file per written step plus the window.
 TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series lines up", "[jet][physics]") {
   jet::jet_parameters p;
   p.column_height = 2.5e-3;
   p.standoff = 0;
   jet::jet_run run;
   jet::jet_result r;
-  double balance = 0;
+  double balance = 0, window = 0;
   for (const std::uint64_t seed : {1, 2, 3}) {
     p.seed = seed;
     run = jet::run_jet(p);
@@ -123,7 +125,7 @@ TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series
     INFO("seed " << seed << " F " << r.profile.mean_force << " balance " << r.momentum_balance << " window "
                  << r.profile.window_begin << " .. " << r.profile.window_end << " first " << first_impact);
     CHECK(r.profile.window_begin >= first_impact + 0.99 * formed);
-    CHECK(r.profile.window_end - r.profile.window_begin > formed / 2);
+    window += (r.profile.window_end - r.profile.window_begin) / formed / 3;
     CHECK(run.flight.unconverged_steps == 0);
     // The sample checks of the former short-column test, on the same 2.5 mm column: 189–195
     // beads and φ = 0.506–0.527 over seeds 1–3.
@@ -134,6 +136,7 @@ TEST_CASE("the AWJ model at h = 0 does not clog, and the target field VTK series
   }
   CHECK(balance > 0.68);
   CHECK(balance < 1.32);
+  CHECK(window > 0.3);
 
   const auto prefix = (std::filesystem::temp_directory_path() / "moreau_target_field").string();
   const std::uint64_t every = 2000;

@@ -1,12 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Geometric deposit of <moreau/particles/generation/deposit.hpp> (MODEL.md §2.1): no overlaps, three supports,
 // packing fraction, reproducibility, dropped spheres, bad input.
-//
-// Timing, measured once with a standalone program (g++ 12 -O2, one core of a shared 2-core
-// machine, wall clock), 1e5 beads, d uniform by number in [0.12, 0.24] mm or all 0.18 mm:
-//   canon R = 0.38 mm, uniform d: 11.4 s (column 1.36 m, φ = 0.550); equal d: 6.2 s (φ = 0.524)
-//   R = 2 mm,          uniform d: 37.8 s (bed 43.7 mm, φ = 0.619); equal d: 9.1 s (φ = 0.588)
-//   enable_exact_search, uniform d, 3000 beads: canon 5.2 s, R = 2 mm 29.8 s; 300 beads: 0.4 s.
+// Timings: benchmarks/kernels/bench_deposit.cpp.
 #include <moreau/particles/generation/deposit.hpp>
 #include <moreau/particles/generation/size_distributions.hpp>
 
@@ -185,7 +180,7 @@ TEST_CASE("deposit: the second sphere rests on floor, wall and the first", "[gen
 TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute force)", "[generation][deposit]") {
   // Against an independent O(N³) enumeration of every floor/wall/sphere triplet (dense angle
   // sampling for sphere–sphere–wall): with equal radii the chosen centre is the lowest valid
-  // vertex exactly; with unequal radii the heap's radius heuristic may pick a slightly higher one.
+  // vertex exactly; with unequal radii the radius classes may pick a slightly higher one.
   const double R = 0.5e-3;
   SECTION("equal radii: exact") {
     const std::vector<double> radii(40, 0.09e-3);
@@ -208,7 +203,7 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
       REQUIRE(checked > 32);
     }
   }
-  SECTION("unequal radii: lowest up to the radius heuristic") {
+  SECTION("unequal radii: lowest up to the radius classes") {
     const auto radii = radii_from_diameters(sample_diameters(uniform_by_number{0.12e-3, 0.24e-3}, 50, 3));
     deposit_parameters p;
     p.cylinder_radius = R;
@@ -225,7 +220,7 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
       if (excess <= 1e-9 * radii[i]) ++exact;
       worst_excess = std::max(worst_excess, excess / radii[i]);
     }
-    // Measured: 44 of 48 exact, worst excess 0.125 r (52 of 58 with 60 beads).
+    // Measured: 46 of 48 exact, worst excess 0.007 r (the heuristic of 2026-12-22 before it: 44 of 48, 0.125 r).
     REQUIRE(double(exact) >= 0.85 * double(checked));
     REQUIRE(worst_excess < 0.25);
   }
