@@ -220,7 +220,7 @@ TEST_CASE("deposit: each sphere goes to the lowest 3-support position (brute for
       if (excess <= 1e-9 * radii[i]) ++exact;
       worst_excess = std::max(worst_excess, excess / radii[i]);
     }
-    // Measured: 46 of 48 exact, worst excess 0.007 r (the heuristic of 2026-12-22 before it: 44 of 48, 0.125 r).
+    // Measured: 46 of 48 exact, worst excess 0.007 r.
     REQUIRE(double(exact) >= 0.85 * double(checked));
     REQUIRE(worst_excess < 0.25);
   }

@@ -43,8 +43,8 @@
 // Equal radii: one class at r itself; the chosen centre is the exact lowest vertex of the deposit.
 // Unequal radii (default, fast): the vertex is valid and touches 3 supports, and is the lowest of
 // the candidates; against brute force (50 beads in R = 0.5 mm, radii 0.06–0.12 mm) 46 of 48 exact,
-// worst 0.007 r above. Memory ~5 kB per live (not yet buried) sphere, i.e. per sphere of the
-// free surface: 93 MB resident for a 1e5-bead layer 240 mean radii wide.
+// worst 0.007 r above. The memory is per live (not yet buried) sphere, i.e. it grows with the
+// free surface, not with N (benchmarks/README.md, "Geometric deposit").
 // enable_exact_search: every live sphere is enumerated at each new radius, so the lowest vertex
 // is exact (only retirement stays heuristic); the cost grows with the live spheres, for samples
 // of a few thousand beads.
