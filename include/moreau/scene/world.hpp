@@ -1096,7 +1096,7 @@ template <class Config> class world {
   // Record and info of detected contact d, `rank` its place among its body's contacts this step
   // (for the memory lookup), and ‖q_α‖² (q_α = H_αᵀ v_free + bias e_N, from the velocities
   // before any impulse): false when the law leaves the contact out. Reads only.
-  bool make_record(const detected_contact& d, std::uint32_t rank, const assembly_start& start,
+  MOREAU_FORCE_INLINE bool make_record(const detected_contact& d, std::uint32_t rank, const assembly_start& start,
                    const contact::contact_problem<record_type>& free_view, record_type& c, info_type& info,
                    double& q2) const {
     const bool is_wall = (d.partner & wall_bit) != 0;
