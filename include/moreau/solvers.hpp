@@ -2,6 +2,7 @@
 // One-step contact solvers and their convergence criteria.
 #pragma once
 
+#include <moreau/solvers/accelerated_gauss_seidel.hpp>
 #include <moreau/solvers/admm.hpp>
 #include <moreau/solvers/automatic.hpp>
 #include <moreau/solvers/concepts.hpp>

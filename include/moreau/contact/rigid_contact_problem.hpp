@@ -21,7 +21,7 @@
 
 namespace moreau::contact {
 
-// 264 bytes for double
+// 280 bytes for double
 template <std::floating_point T> struct rigid_contact_record {
   static constexpr bool has_tangent = true;  ///< always (n, t, s); μ = 0 for a frictionless law
   using impulse_type = vec3<T>;
@@ -36,11 +36,13 @@ template <std::floating_point T> struct rigid_contact_record {
   T friction;              ///< μ of the pair [-]
   T inverse_mass_a;        ///< [1/kg]
   T inverse_mass_b;        ///< [1/kg], 0 for a wall
+  T inverse_w_n;           ///< 1/W_nn when isotropic (the closed form's divisions, done once) [kg]
+  T inverse_w_t;           ///< 1/W_tt when isotropic [kg]
   bool isotropic;          ///< W_αα = diag(w_n, w_t, w_t): closed-form local solve
 
   [[nodiscard]] vec3<T> normal() const noexcept { return frame.col(0); }
 };
-static_assert(sizeof(rigid_contact_record<double>) == 264);
+static_assert(sizeof(rigid_contact_record<double>) == 280);
 
 /// View of one step's problem. `velocity`, `spin` and `inverse_inertia` hold one extra, static
 /// slot at the end that stands for every wall (inverse mass and inertia 0).

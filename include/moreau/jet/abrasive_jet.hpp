@@ -33,6 +33,7 @@
 #include <moreau/scene/world.hpp>
 #include <moreau/shapes/convex_polyhedron.hpp>
 #include <moreau/shapes/sphere.hpp>
+#include <moreau/solvers/accelerated_gauss_seidel.hpp>
 
 namespace moreau::jet {
 
@@ -43,9 +44,11 @@ struct jet_config : defaults<double> {
   using broad_phase = contact::verlet_list<>;
 };
 
-/// Water beads as spheres, garnet as convex polyhedra, with quadratic air drag.
+/// Water beads as spheres, garnet as convex polyhedra, with quadratic air drag; NLGS with
+/// Anderson acceleration, which settles the grain sample in a third of the time (docs/model.md).
 struct polyhedral_jet_config : jet_config {
   using shapes = shape_set<moreau::shapes::sphere<double>, moreau::shapes::convex_polyhedron<double>>;
+  using solver = solvers::accelerated_gauss_seidel<>;
 };
 
 /// The world that settles the sample of a Config: the Config itself when its integrator is

@@ -146,8 +146,8 @@ template <class Config> class world {
                 "moreau::world: scenes with polyhedra run with integrators::moreau_jean and a non-smooth law in "
                 "this version");
   static_assert(!has_polyhedra || detail::solves_rigid_problems<solver_type, scalar>,
-                "moreau::world: scenes with polyhedra are solved by solvers::nonlinear_gauss_seidel<...> or "
-                "solvers::automatic<...>");
+                "moreau::world: scenes with polyhedra are solved by solvers::nonlinear_gauss_seidel<...>, "
+                "solvers::accelerated_gauss_seidel<...> or solvers::automatic<...>");
   static constexpr bool is_coloured = solvers::order::is_coloured_v<typename solver_type::order>;
   static_assert(!has_polyhedra || !is_coloured,
                 "moreau::world: the coloured order (solvers::order::coloured) is for sphere scenes in this version");
@@ -1451,6 +1451,10 @@ template <class Config> class world {
       c.delassus = contact::rigid_delassus(c.frame, c.lever_a, c.lever_b, c.inverse_mass_a, c.inverse_mass_b,
                                            rigid_.inverse_inertia[a], rigid_.inverse_inertia[b]);
       c.isotropic = solvers::detail::is_diagonal_isotropic(c.delassus.template cast<double>());
+      if (c.isotropic) {
+        c.inverse_w_n = scalar(1 / double(c.delassus(0, 0)));
+        c.inverse_w_t = scalar(1 / double(c.delassus(1, 1)));
+      }
       c.bias = scalar(bias);
       if constexpr (law::has_friction) c.friction = scalar(law::friction_of(pair)); else c.friction = 0;
       c.impulse = prev ? vec3<scalar>(warm_scale * prev->memory.impulse) : vec3<scalar>::Zero();

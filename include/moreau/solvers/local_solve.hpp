@@ -390,24 +390,35 @@ template <std::floating_point T, int D, bool R>
   }
 }
 
+namespace detail {
+/// solve_one_contact from the record's impulse, for b = u + bias e_N − W p with b_n < 0.
+template <std::floating_point T>
+[[nodiscard]] vec3<T> general_local_solution(const contact::rigid_contact_record<T>& c, const vec3<T>& b,
+                                             const local_solve_settings& settings) noexcept {
+  return solve_one_contact(c.delassus.template cast<double>(), b.template cast<double>(), double(c.friction),
+                           c.impulse.template cast<double>(), settings)
+      .reaction.template cast<T>();
+}
+}  // namespace detail
+
 /// The local solution of one general contact (polyhedra, mixed pairs) with the others frozen:
 /// b = u + bias e_N − W p, closed form when the record is flagged isotropic, else
 /// solve_one_contact from the current impulse.
+/// Inlined in the sweep: the closed forms (take-off, isotropic on the record's stored 1/W_nn,
+/// 1/W_tt), and a call for the others.
 template <std::floating_point T>
-[[nodiscard]] vec3<T> local_solution(const contact::rigid_contact_record<T>& c, const vec3<T>& u,
-                                     const local_solve_settings& settings) noexcept {
+[[nodiscard]] MOREAU_FORCE_INLINE vec3<T> local_solution(const contact::rigid_contact_record<T>& c, const vec3<T>& u,
+                                                         const local_solve_settings& settings) noexcept {
   vec3<T> b = u - c.delassus * c.impulse;
   b[0] += c.bias;
   // Take-off: r = 0 solves the one-contact problem iff b_n ≥ 0 (then û = b + μ‖b_T‖e_N ∈ K*_μ);
   // the open contacts of a pile (gap within the alert distance) skip the Newton solve.
   if (b[0] >= T(0)) return vec3<T>::Zero();
   if (c.isotropic)
-    return detail::exact_isotropic_solution(1 / double(c.delassus(0, 0)), 1 / double(c.delassus(1, 1)),
-                                            b.template cast<double>(), double(c.friction))
+    return detail::exact_isotropic_solution(double(c.inverse_w_n), double(c.inverse_w_t), b.template cast<double>(),
+                                            double(c.friction))
         .template cast<T>();
-  return solve_one_contact(c.delassus.template cast<double>(), b.template cast<double>(), double(c.friction),
-                           c.impulse.template cast<double>(), settings)
-      .reaction.template cast<T>();
+  return detail::general_local_solution(c, b, settings);
 }
 
 }  // namespace moreau::solvers

@@ -215,22 +215,36 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     return m;
   }
 
+  /// What happens around each sweep of a general problem: nothing, or an acceleration that
+  /// reads the impulses before the sweep and may replace them after it (accelerated_gauss_seidel.hpp).
+  struct plain_sweeps {
+    template <class Problem> constexpr void before_sweep(const Problem&) const noexcept {}
+    template <class Problem> constexpr void after_sweep(const Problem&) const noexcept {}
+  };
+
   /// The sweep on a problem with general W_αα (rigid_contact_problem.hpp), same stopping rule.
-  template <std::floating_point T>
-  solve_report solve(const contact::rigid_contact_problem<T>& problem, const parameters& params) const {
+  template <std::floating_point T, class Sweeps = plain_sweeps>
+  solve_report solve(const contact::rigid_contact_problem<T>& problem, const parameters& params,
+                     Sweeps&& around = {}) const {
     solve_report report;
     if (problem.size() == 0) return report;
     const T omega = T(params.relaxation);
     for (int block = 0; block < params.max_checks; ++block) {
       const int sweeps = block == 0 && params.check_after_first_sweep ? 1 : params.sweeps_per_check;
       for (int sweep = 0; sweep < sweeps; ++sweep) {
+        around.before_sweep(problem);
         for (auto& c : problem.contacts) {
-          vec3<T> p = local_solution(c, problem.local_velocity(c), params.local);
+          const vec3<T> u = problem.local_velocity(c);
+          // Unloaded and not closing: r = 0 solves it and Δp = 0 (as in update_contact), so the
+          // local solve and the update are skipped; the same numbers up to the sign of zero.
+          if (is_unloaded_opening(c, u)) continue;
+          vec3<T> p = local_solution(c, u, params.local);
           if (omega != T(1)) p = relaxed(p, c.impulse, omega, c.friction);
           const vec3<T> dp = p - c.impulse;
           c.impulse = p;
           problem.apply_impulse(c, dp);
         }
+        around.after_sweep(problem);
       }
       report.iterations += sweeps;
       if (timed_check([&] { return measure(problem, params.local); }, params.tolerance, report)) break;
@@ -247,6 +261,13 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
     for (std::size_t k = 0; k < problem.size(); ++k) {
       const auto& c = problem.contacts[k];
       const vec3<T> u = problem.local_velocity(c);
+      sum_q += double(problem.free_velocity[k].squaredNorm());
+      if (is_unloaded_opening(c, u)) {  // r⁰ = r¹ = 0: nothing in the LMGC90 sums, natural map 0
+        vec3<T> u_open = u;
+        u_open[0] += c.bias;
+        sum_u += double(u_open.squaredNorm());
+        continue;
+      }
       const vec3<T> r0 = c.impulse;
       const vec3<T> r1 = local_solution(c, u, settings);
       sums.add(r0, r1, vec3<T>(c.delassus * r0), vec3<T>(c.delassus * r1));
@@ -255,7 +276,6 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
       vec3<T> shifted = r0 - u_full;
       shifted[0] -= c.friction * std::sqrt(u_full[1] * u_full[1] + u_full[2] * u_full[2]);
       sum_f += double((r0 - math::project_onto_cone(shifted, c.friction)).squaredNorm());
-      sum_q += double(problem.free_velocity[k].squaredNorm());
       sum_r += double(r0.squaredNorm());
       sum_u += double(u_full.squaredNorm());
     }
@@ -263,6 +283,13 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   }
 
  private:
+  /// A general record at p = 0 whose local velocity u (bias not included) does not close it.
+  template <std::floating_point T>
+  MOREAU_FORCE_INLINE static bool is_unloaded_opening(const contact::rigid_contact_record<T>& c,
+                                                      const vec3<T>& u) noexcept {
+    return c.impulse[0] == T(0) && c.impulse[1] == T(0) && c.impulse[2] == T(0) && u[0] + c.bias >= T(0);
+  }
+
   template <bool Relaxed, class Record, class T>
   MOREAU_FORCE_INLINE static void sweep_once(const contact::contact_problem<Record>& problem, T omega) {
     for (Record& c : problem.contacts) update_contact<Relaxed, false>(problem, c, omega);
