@@ -7,14 +7,15 @@
 //
 // Then a pile: N random grains (20 vertices, d = 1 mm, ρ = 4100 kg/m³, μ = 0.4) dropped from
 // a loose lattice into a box 20 d wide (planes), settled by Moreau–Jean at Δt = 5e-5 s
-// (QM/16 1.666e-4), once with NLGS (the default) and once with the automatic solver (NLGS, then
-// Newton and ADMM when it stalls); the last 100 steps are timed. One line per solver:
+// (QM/16 1.666e-4), once with NLGS (the default), once with the automatic solver (NLGS, then
+// Newton and ADMM when it stalls) and once with Anderson-accelerated NLGS; the last 100 steps
+// are timed. One line per solver:
 //   pile solver=… bodies=… contacts=… ns_per_body_step=… ns_per_contact_sweep=… sweeps_per_step=…
 //   detection_share=… max_interpenetration=… ke_over_mgd=… handed_over_steps=… unconverged_steps=…
 //   settle_s=…
 // (sweeps_per_step and ns_per_contact_sweep count NLGS sweeps only; settle_s is the whole run.)
-// Arguments: [vertices] for one pair size only; `pile [N] [steps] [dt] [nlgs|automatic]` for the
-// pile only (1000, 1500, 5e-5, both). max_interpenetration is over the timed steps, relative to
+// Arguments: [vertices] for one pair size only; `pile [N] [steps] [dt] [nlgs|automatic|accelerated]`
+// for the pile only (1000, 1500, 5e-5, all three). max_interpenetration is over the timed steps, relative to
 // the inscribed radius; unconverged and handed-over steps are counted over the whole run.
 #include <chrono>
 #include <cmath>
@@ -45,6 +46,9 @@ struct pile_nlgs_config : moreau::defaults<double> {
 };
 struct pile_config : pile_nlgs_config {
   using solver = moreau::solvers::automatic<>;
+};
+struct pile_accelerated_config : pile_nlgs_config {
+  using solver = moreau::solvers::accelerated_gauss_seidel<>;
 };
 
 template <class Config> void pile(const char* name, std::size_t n, int steps, double dt) {
@@ -103,8 +107,9 @@ template <class Config> void pile(const char* name, std::size_t n, int steps, do
 }
 
 void piles(std::size_t n, int steps, double dt, std::string_view which) {
-  if (which != "automatic") pile<pile_nlgs_config>("nlgs", n, steps, dt);
-  if (which != "nlgs") pile<pile_config>("automatic", n, steps, dt);
+  if (which == "all" || which == "nlgs") pile<pile_nlgs_config>("nlgs", n, steps, dt);
+  if (which == "all" || which == "automatic") pile<pile_config>("automatic", n, steps, dt);
+  if (which == "all" || which == "accelerated") pile<pile_accelerated_config>("accelerated", n, steps, dt);
 }
 
 }  // namespace
@@ -112,7 +117,7 @@ void piles(std::size_t n, int steps, double dt, std::string_view which) {
 int main(int argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "pile") {
     piles(argc > 2 ? std::size_t(std::atol(argv[2])) : 1000, argc > 3 ? std::atoi(argv[3]) : 1500,
-          argc > 4 ? std::atof(argv[4]) : 5e-5, argc > 5 ? argv[5] : "both");
+          argc > 4 ? std::atof(argv[4]) : 5e-5, argc > 5 ? argv[5] : "all");
     return 0;
   }
   std::vector<int> sizes{8, 20, 50};
@@ -172,5 +177,5 @@ int main(int argc, char** argv) {
                 contacts ? double(points) / double(contacts) : 0.0);
     std::fflush(stdout);
   }
-  if (argc == 1) piles(1000, 1500, 5e-5, "both");
+  if (argc == 1) piles(1000, 1500, 5e-5, "all");
 }

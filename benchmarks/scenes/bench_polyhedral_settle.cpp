@@ -13,6 +13,7 @@
 //   --trace k      a `# trace` line every k steps: KE / Σ m g H_deposit, contacts, sweeps, steps at
 //                  the sweep cap, solve and detection seconds, largest v Δt and |ω| r_bound Δt / r_min
 //   --probe n      at step n, the solve's error after 10·2^j sweeps from the same state (j = 0..10)
+//   --order-seed K the solver's shuffle seed (another round-off path through the same settling)
 //   --cv X --vertices V --dt S --tolerance X --relaxation W --depth M --period P
 #include <cmath>
 #include <cstdlib>
@@ -27,7 +28,7 @@ namespace {
 namespace jet = moreau::jet;
 
 struct options {
-  int seeds = 1, first = 1, trace = 0, vertices = 20, probe = 0, depth = 0, period = 0;
+  int seeds = 1, first = 1, trace = 0, vertices = 20, probe = 0, depth = 0, period = 0, order_seed = 0;
   double cv = 0.05, dt = 0, tolerance = 0, relaxation = 0;
   std::string solver = "accelerated";
 };
@@ -56,6 +57,7 @@ template <class config, class world_config = config> void settle_one(const optio
   using settling_world = moreau::world<jet::settling_config<world_config>>;
   auto definition = jet::jet_definition<settling_world>(p, seeds.solver);
   if (o.relaxation > 0) definition.solver.relaxation = o.relaxation;
+  if (o.order_seed > 0) definition.solver.seed = std::uint64_t(o.order_seed);
   if constexpr (requires { definition.solver.depth; })
     if (o.depth > 0) definition.solver.depth = o.depth;
   if constexpr (requires { definition.solver.period; })
@@ -160,6 +162,7 @@ int main(int argc, char** argv) {
     else if (flag == "--relaxation") o.relaxation = v;
     else if (flag == "--depth") o.depth = int(v);
     else if (flag == "--period") o.period = int(v);
+    else if (flag == "--order-seed") o.order_seed = int(v);
     else {
       std::fprintf(stderr, "bench_polyhedral_settle: unknown option '%s'\n", argv[i]);
       return 2;

@@ -45,7 +45,8 @@ struct jet_config : defaults<double> {
 };
 
 /// Water beads as spheres, garnet as convex polyhedra, with quadratic air drag; NLGS with
-/// Anderson acceleration, which settles the grain sample in a third of the time (docs/model.md).
+/// Anderson acceleration, which settles the grain sample in a third of NLGS's time with the same
+/// φ and footprint (benchmarks/README.md, "Polyhedral settling").
 struct polyhedral_jet_config : jet_config {
   using shapes = shape_set<moreau::shapes::sphere<double>, moreau::shapes::convex_polyhedron<double>>;
   using solver = solvers::accelerated_gauss_seidel<>;

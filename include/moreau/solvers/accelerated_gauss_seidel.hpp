@@ -6,7 +6,8 @@
 //   x⁺ = G(x) − ΔG γ,   γ = argmin ‖f − ΔF γ‖,
 // projected contact by contact on its friction cone, the velocity accumulators updated with the
 // change. The history restarts when ‖f‖ grows: a change of contact status (open, sticking,
-// sliding) makes the secant information stale.
+// sliding) makes the secant information stale. The sweep before a check is never replaced, so
+// the iterate checked and returned is a sweep's output, each contact solved against the others.
 // Why: a frictional column flowing in a tube (the polyhedral jet's sample settling) converges
 // linearly under NLGS at a rate close to 1 (QM/16 error near 1e-3 for a thousand sweeps); the
 // extrapolation takes out that slow mode (benchmarks/README.md, "Polyhedral settling").
@@ -59,8 +60,9 @@ class anderson_history {
     for (std::size_t k = 0; k < problem.size(); ++k) x_.segment<3>(3 * Eigen::Index(k)) = problem.contacts[k].impulse.template cast<double>();
   }
 
-  /// After the sweep: updates the history and replaces the impulses by the extrapolated ones.
-  template <std::floating_point T> void after_sweep(const contact::rigid_contact_problem<T>& problem) {
+  /// After the sweep: updates the history and, when `may_replace`, replaces the impulses by the
+  /// extrapolated ones.
+  template <std::floating_point T> void after_sweep(const contact::rigid_contact_problem<T>& problem, bool may_replace) {
     if (++phase_ < period_) return;
     phase_ = 0;
     const std::size_t n = problem.size();
@@ -83,7 +85,7 @@ class anderson_history {
     g_previous_ = g_;
     previous_norm_ = norm;
     has_previous_ = true;
-    if (count_ == 0) return;
+    if (count_ == 0 || !may_replace) return;
     const int m = count_;
     const Eigen::VectorXd rhs = df_.leftCols(m).transpose() * f_previous_;
     Eigen::MatrixXd a = gram_.topLeftCorner(m, m);
@@ -125,8 +127,8 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
     std::uint64_t seed = nlgs_parameters{}.seed;                ///< of the shuffled order [-]
     bool check_after_first_sweep = nlgs_parameters{}.check_after_first_sweep;  ///< [-]
     local_solve_settings local{};                               ///< NLGS's local solver [-]
-    int depth = 5;   ///< m, secant pairs kept [-]
-    int period = 3;  ///< sweeps per extrapolation: the map extrapolated is `period` sweeps (benchmarks/README.md) [-]
+    int depth = 3;   ///< m, secant pairs kept (benchmarks/README.md) [-]
+    int period = 1;  ///< sweeps per extrapolation: the map extrapolated is `period` sweeps (benchmarks/README.md) [-]
 
     [[nodiscard]] nlgs_parameters gauss_seidel_parameters() const noexcept {
       return {.tolerance = tolerance, .sweeps_per_check = sweeps_per_check, .max_checks = max_checks,

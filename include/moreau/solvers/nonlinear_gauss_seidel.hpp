@@ -216,10 +216,12 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
   }
 
   /// What happens around each sweep of a general problem: nothing, or an acceleration that
-  /// reads the impulses before the sweep and may replace them after it (accelerated_gauss_seidel.hpp).
+  /// reads the impulses before the sweep and may replace them after it, except after the last
+  /// sweep before a check (`may_replace` false), so that what is checked and returned is always
+  /// a sweep's output (accelerated_gauss_seidel.hpp).
   struct plain_sweeps {
     template <class Problem> constexpr void before_sweep(const Problem&) const noexcept {}
-    template <class Problem> constexpr void after_sweep(const Problem&) const noexcept {}
+    template <class Problem> constexpr void after_sweep(const Problem&, bool) const noexcept {}
   };
 
   /// The sweep on a problem with general W_αα (rigid_contact_problem.hpp), same stopping rule.
@@ -244,7 +246,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
           c.impulse = p;
           problem.apply_impulse(c, dp);
         }
-        around.after_sweep(problem);
+        around.after_sweep(problem, sweep + 1 < sweeps);
       }
       report.iterations += sweeps;
       if (timed_check([&] { return measure(problem, params.local); }, params.tolerance, report)) break;

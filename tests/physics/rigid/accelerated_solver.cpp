@@ -48,8 +48,8 @@ template <class Config> stack_result stack_of_cubes() {
 
 }  // namespace
 
-// Measured (deterministic): NLGS 78 870 sweeps, 6 steps at the cap; accelerated 2 730 sweeps,
-// every step converged, floor reaction within 3.2e-7 of the weight, top cube 7.8e-11 m low.
+// Measured (deterministic): NLGS 78 870 sweeps, 6 steps at the cap; accelerated 2 680 sweeps,
+// every step converged, floor reaction within 2.5e-7 of the weight, top cube 6.5e-11 m low.
 TEST_CASE("Anderson-accelerated NLGS holds a stack of cubes, converged, in a tenth of NLGS's sweeps",
           "[rigid][polyhedra][solver]") {
   const stack_result plain = stack_of_cubes<test::polyhedra_config>();
