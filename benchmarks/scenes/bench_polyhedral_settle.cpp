@@ -40,7 +40,8 @@ struct plain_config : jet::polyhedral_jet_config {
   using solver = moreau::solvers::nonlinear_gauss_seidel<>;
 };
 struct fixed_order_config : jet::polyhedral_jet_config {
-  using solver = moreau::solvers::nonlinear_gauss_seidel<moreau::solvers::criteria::qm16, moreau::solvers::order::fixed>;
+  using solver =
+      moreau::solvers::nonlinear_gauss_seidel<moreau::solvers::criteria::qm16, moreau::solvers::order::fixed>;
 };
 
 template <class config, class world_config = config> void settle_one(const options& o, std::uint64_t seed) {
@@ -66,10 +67,12 @@ template <class config, class world_config = config> void settle_one(const optio
   const jet::jet_materials materials = jet::add_jet_materials(w, p);
   (void)jet::add_jet_walls(w, p, draw.deposit.bed_height, materials);
   jet::sample_beads beads;
-  if (o.solver == "rigid-spheres") {  // the grains' volume-equivalent spheres at the deposit's places, in a world with polyhedra
+  if (o.solver ==
+      "rigid-spheres") {  // the grains' volume-equivalent spheres at the deposit's places, in a world with polyhedra
     for (std::size_t i = 0; i < draw.radii.size(); ++i) {
       if (std::isnan(draw.deposit.centres[i].x())) continue;
-      w.add_body(moreau::shapes::sphere<double>{draw.radii[i]}, {.position = draw.deposit.centres[i], .material = materials.settling});
+      w.add_body(moreau::shapes::sphere<double>{draw.radii[i]},
+                 {.position = draw.deposit.centres[i], .material = materials.settling});
       beads.radii.push_back(draw.radii[i]);
       beads.r_min = std::min(beads.r_min, draw.radii[i]);
     }
@@ -114,10 +117,13 @@ template <class config, class world_config = config> void settle_one(const optio
     const double ke = w.kinetic_energy() / energy_scale;
     for (std::size_t i = 0; i < w.body_count(); ++i) {
       window_speed = std::max(window_speed, double(w.bodies().velocity[i].norm()) / beads.r_min);
-      window_spin = std::max(window_spin, double(w.bodies().angular_velocity[i].norm() * w.bounding_radius(i)) / beads.r_min);
+      window_spin =
+          std::max(window_spin, double(w.bodies().angular_velocity[i].norm() * w.bounding_radius(i)) / beads.r_min);
     }
     if (o.trace > 0 && (steps + 1) % o.trace == 0) {
-      std::fprintf(stderr, "# trace seed=%llu step=%d ke=%.3e contacts=%ld sweeps=%.1f capped=%d solve_s=%.3f detect_s=%.3f v_dt_per_rmin=%.4f spin_dt_per_rmin=%.4f\n",
+      std::fprintf(stderr,
+                   "# trace seed=%llu step=%d ke=%.3e contacts=%ld sweeps=%.1f capped=%d solve_s=%.3f detect_s=%.3f "
+                   "v_dt_per_rmin=%.4f spin_dt_per_rmin=%.4f\n",
                    static_cast<unsigned long long>(seed), steps + 1, ke, contacts, double(window_sweeps) / o.trace,
                    window_capped, window_solve, window_detect, window_speed * p.settle_time_step,
                    window_spin * p.settle_time_step);
@@ -135,11 +141,12 @@ template <class config, class world_config = config> void settle_one(const optio
   double bead_volume = 0;
   for (const double r : beads.radii) bead_volume += moreau::shapes::sphere<double>{r}.volume();
   const double height = jet::sample_top(w);
-  std::printf("bench=polyhedral_settle solver=%s seed=%llu bodies=%zu grains=%zu steps=%d settled=%s seconds=%.2f phi=%.4f "
-              "height_mm=%.4f sweeps_per_step=%.1f capped_steps=%d max_overlap=%.4f\n",
-              o.solver.c_str(), static_cast<unsigned long long>(seed), w.body_count(), grains, steps, settled ? "yes" : "no", seconds,
-              bead_volume / (run.canon_area * height), height * 1e3, double(sweeps) / std::max(1, steps), capped,
-              overlap);
+  std::printf(
+      "bench=polyhedral_settle solver=%s seed=%llu bodies=%zu grains=%zu steps=%d settled=%s seconds=%.2f phi=%.4f "
+      "height_mm=%.4f sweeps_per_step=%.1f capped_steps=%d max_overlap=%.4f\n",
+      o.solver.c_str(), static_cast<unsigned long long>(seed), w.body_count(), grains, steps, settled ? "yes" : "no",
+      seconds, bead_volume / (run.canon_area * height), height * 1e3, double(sweeps) / std::max(1, steps), capped,
+      overlap);
   std::fflush(stdout);
 }
 
@@ -150,19 +157,32 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string_view flag = argv[i];
     const double v = std::atof(argv[i + 1]);
-    if (flag == "--solver") o.solver = argv[i + 1];
-    else if (flag == "--seeds") o.seeds = int(v);
-    else if (flag == "--first") o.first = int(v);
-    else if (flag == "--trace") o.trace = int(v);
-    else if (flag == "--probe") o.probe = int(v);
-    else if (flag == "--cv") o.cv = v;
-    else if (flag == "--vertices") o.vertices = int(v);
-    else if (flag == "--dt") o.dt = v;
-    else if (flag == "--tolerance") o.tolerance = v;
-    else if (flag == "--relaxation") o.relaxation = v;
-    else if (flag == "--depth") o.depth = int(v);
-    else if (flag == "--period") o.period = int(v);
-    else if (flag == "--order-seed") o.order_seed = int(v);
+    if (flag == "--solver")
+      o.solver = argv[i + 1];
+    else if (flag == "--seeds")
+      o.seeds = int(v);
+    else if (flag == "--first")
+      o.first = int(v);
+    else if (flag == "--trace")
+      o.trace = int(v);
+    else if (flag == "--probe")
+      o.probe = int(v);
+    else if (flag == "--cv")
+      o.cv = v;
+    else if (flag == "--vertices")
+      o.vertices = int(v);
+    else if (flag == "--dt")
+      o.dt = v;
+    else if (flag == "--tolerance")
+      o.tolerance = v;
+    else if (flag == "--relaxation")
+      o.relaxation = v;
+    else if (flag == "--depth")
+      o.depth = int(v);
+    else if (flag == "--period")
+      o.period = int(v);
+    else if (flag == "--order-seed")
+      o.order_seed = int(v);
     else {
       std::fprintf(stderr, "bench_polyhedral_settle: unknown option '%s'\n", argv[i]);
       return 2;
@@ -170,12 +190,18 @@ int main(int argc, char** argv) {
   }
   for (int s = 0; s < o.seeds; ++s) {
     const auto seed = std::uint64_t(o.first + s);
-    if (o.solver == "accelerated") settle_one<jet::polyhedral_jet_config>(o, seed);
-    else if (o.solver == "nlgs") settle_one<plain_config>(o, seed);
-    else if (o.solver == "automatic") settle_one<automatic_config>(o, seed);
-    else if (o.solver == "fixed") settle_one<fixed_order_config>(o, seed);
-    else if (o.solver == "spheres") settle_one<jet::polyhedral_jet_config, jet::jet_config>(o, seed);
-    else if (o.solver == "rigid-spheres") settle_one<plain_config>(o, seed);
+    if (o.solver == "accelerated")
+      settle_one<jet::polyhedral_jet_config>(o, seed);
+    else if (o.solver == "nlgs")
+      settle_one<plain_config>(o, seed);
+    else if (o.solver == "automatic")
+      settle_one<automatic_config>(o, seed);
+    else if (o.solver == "fixed")
+      settle_one<fixed_order_config>(o, seed);
+    else if (o.solver == "spheres")
+      settle_one<jet::polyhedral_jet_config, jet::jet_config>(o, seed);
+    else if (o.solver == "rigid-spheres")
+      settle_one<plain_config>(o, seed);
     else {
       std::fprintf(stderr, "bench_polyhedral_settle: unknown solver '%s'\n", o.solver.c_str());
       return 2;

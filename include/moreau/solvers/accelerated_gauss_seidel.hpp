@@ -57,16 +57,19 @@ class anderson_history {
   /// Remembers the impulses the sweep starts from.
   template <std::floating_point T> void before_sweep(const contact::rigid_contact_problem<T>& problem) {
     if (phase_ != 0) return;
-    for (std::size_t k = 0; k < problem.size(); ++k) x_.segment<3>(3 * Eigen::Index(k)) = problem.contacts[k].impulse.template cast<double>();
+    for (std::size_t k = 0; k < problem.size(); ++k)
+      x_.segment<3>(3 * Eigen::Index(k)) = problem.contacts[k].impulse.template cast<double>();
   }
 
   /// After the sweep: updates the history and, when `may_replace`, replaces the impulses by the
   /// extrapolated ones.
-  template <std::floating_point T> void after_sweep(const contact::rigid_contact_problem<T>& problem, bool may_replace) {
+  template <std::floating_point T>
+  void after_sweep(const contact::rigid_contact_problem<T>& problem, bool may_replace) {
     if (++phase_ < period_) return;
     phase_ = 0;
     const std::size_t n = problem.size();
-    for (std::size_t k = 0; k < n; ++k) g_.segment<3>(3 * Eigen::Index(k)) = problem.contacts[k].impulse.template cast<double>();
+    for (std::size_t k = 0; k < n; ++k)
+      g_.segment<3>(3 * Eigen::Index(k)) = problem.contacts[k].impulse.template cast<double>();
     f_ = g_ - x_;
     const double norm = f_.squaredNorm();
     if (has_previous_) {
@@ -120,19 +123,23 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
   /// NLGS's parameters under the same names and defaults, then the history's depth.
   struct parameters {
     using nlgs_parameters = typename gauss_seidel::parameters;
-    double tolerance = nlgs_parameters{}.tolerance;             ///< of the criterion [-]
-    int sweeps_per_check = nlgs_parameters{}.sweeps_per_check;  ///< k [-]
-    int max_checks = nlgs_parameters{}.max_checks;              ///< cap on checks [-]
-    double relaxation = nlgs_parameters{}.relaxation;           ///< ω of NLGS [-]
-    std::uint64_t seed = nlgs_parameters{}.seed;                ///< of the shuffled order [-]
+    double tolerance = nlgs_parameters{}.tolerance;                            ///< of the criterion [-]
+    int sweeps_per_check = nlgs_parameters{}.sweeps_per_check;                 ///< k [-]
+    int max_checks = nlgs_parameters{}.max_checks;                             ///< cap on checks [-]
+    double relaxation = nlgs_parameters{}.relaxation;                          ///< ω of NLGS [-]
+    std::uint64_t seed = nlgs_parameters{}.seed;                               ///< of the shuffled order [-]
     bool check_after_first_sweep = nlgs_parameters{}.check_after_first_sweep;  ///< [-]
-    local_solve_settings local{};                               ///< NLGS's local solver [-]
+    local_solve_settings local{};                                              ///< NLGS's local solver [-]
     int depth = 3;   ///< m, secant pairs kept (benchmarks/README.md) [-]
     int period = 1;  ///< sweeps per extrapolation: the map extrapolated is `period` sweeps (benchmarks/README.md) [-]
 
     [[nodiscard]] nlgs_parameters gauss_seidel_parameters() const noexcept {
-      return {.tolerance = tolerance, .sweeps_per_check = sweeps_per_check, .max_checks = max_checks,
-              .relaxation = relaxation, .seed = seed, .check_after_first_sweep = check_after_first_sweep,
+      return {.tolerance = tolerance,
+              .sweeps_per_check = sweeps_per_check,
+              .max_checks = max_checks,
+              .relaxation = relaxation,
+              .seed = seed,
+              .check_after_first_sweep = check_after_first_sweep,
               .local = local};
     }
   };

@@ -32,15 +32,15 @@ template <class Config> stack_result stack_of_cubes() {
   const auto m = w.add_material({.density = 1000});
   const auto floor = w.add(boundaries::plane<double>{}, m);
   const double edge = 0.01;
-  for (int k = 0; k < 10; ++k)
-    w.add_body(shapes::cube(edge), {.position = {0, 0, edge * (k + 0.5)}, .material = m});
+  for (int k = 0; k < 10; ++k) w.add_body(shapes::cube(edge), {.position = {0, 0, edge * (k + 0.5)}, .material = m});
   const double weight = total_mass(w) * test::g;
   stack_result r;
   for (int step = 0; step < 100; ++step) {
     const auto& rep = w.step(1e-3);
     r.sweeps += rep.solver.iterations;
     r.converged_steps += rep.solver.converged ? 1 : 0;
-    if (step >= 50) r.reaction_error = std::max(r.reaction_error, std::abs(w.wall_reaction(floor).z() - weight) / weight);
+    if (step >= 50)
+      r.reaction_error = std::max(r.reaction_error, std::abs(w.wall_reaction(floor).z() - weight) / weight);
   }
   r.top_sink = edge * 9.5 - w.bodies().position[9].z();
   return r;
@@ -54,10 +54,11 @@ TEST_CASE("Anderson-accelerated NLGS holds a stack of cubes, converged, in a ten
           "[rigid][polyhedra][solver]") {
   const stack_result plain = stack_of_cubes<test::polyhedra_config>();
   const stack_result fast = stack_of_cubes<accelerated_config>();
-  std::printf("# stack of cubes: sweeps NLGS %ld, accelerated %ld; converged steps %d / %d; reaction error %.2e / %.2e; "
-              "sink %.2e / %.2e m\n",
-              plain.sweeps, fast.sweeps, plain.converged_steps, fast.converged_steps, plain.reaction_error,
-              fast.reaction_error, plain.top_sink, fast.top_sink);
+  std::printf(
+      "# stack of cubes: sweeps NLGS %ld, accelerated %ld; converged steps %d / %d; reaction error %.2e / %.2e; "
+      "sink %.2e / %.2e m\n",
+      plain.sweeps, fast.sweeps, plain.converged_steps, fast.converged_steps, plain.reaction_error, fast.reaction_error,
+      plain.top_sink, fast.top_sink);
   CHECK(fast.converged_steps == 100);
   // Statics: the floor carries the stack's weight, and the stack does not sink.
   CHECK(fast.reaction_error < 1e-6);
