@@ -34,6 +34,7 @@ namespace moreau::solvers {
 /// The secant history of the accelerated sweeps of one solve.
 class anderson_history {
  public:
+  static constexpr int max_depth = 50;  ///< the least-squares system lives on the stack up to this
   /// Forgets the history (a new problem: start of a solve).
   void reset(int depth, int period, std::size_t contacts) {
     depth_ = depth;
@@ -52,6 +53,7 @@ class anderson_history {
     f_.resize(d);
     f_previous_.resize(d);
     g_previous_.resize(d);
+    correction_.resize(d);
   }
 
   /// Remembers the impulses the sweep starts from.
@@ -90,12 +92,16 @@ class anderson_history {
     has_previous_ = true;
     if (count_ == 0 || !may_replace) return;
     const int m = count_;
-    const Eigen::VectorXd rhs = df_.leftCols(m).transpose() * f_previous_;
-    Eigen::MatrixXd a = gram_.topLeftCorner(m, m);
+    // The m × m least-squares system on the stack (m ≤ 50), the products into kept vectors: no
+    // allocation per sweep.
+    small_vector rhs(m);
+    rhs.noalias() = df_.leftCols(m).transpose() * f_previous_;
+    small_matrix a = gram_.topLeftCorner(m, m);
     // A tiny Tikhonov term: nearly collinear secants late in a solve make the Gram matrix singular.
     a.diagonal().array() += 1e-10 * a.diagonal().maxCoeff() + 1e-300;
-    const Eigen::VectorXd gamma = a.ldlt().solve(rhs);
-    x_.noalias() = g_ - dg_.leftCols(m) * gamma;
+    const small_vector gamma = a.ldlt().solve(rhs);
+    correction_.noalias() = dg_.leftCols(m) * gamma;
+    x_ = g_ - correction_;
     for (std::size_t k = 0; k < n; ++k) {
       auto& c = problem.contacts[k];
       const vec3<T> p =
@@ -107,11 +113,13 @@ class anderson_history {
   }
 
  private:
+  using small_vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_depth, 1>;
+  using small_matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_depth, max_depth>;
   int depth_ = 0, period_ = 1, phase_ = 0, count_ = 0, next_ = 0;
   bool has_previous_ = false;
   double previous_norm_ = 0;
   Eigen::MatrixXd df_, dg_, gram_;
-  Eigen::VectorXd x_, g_, f_, f_previous_, g_previous_;
+  Eigen::VectorXd x_, g_, f_, f_previous_, g_previous_, correction_;
 };
 
 template <class Criterion = criteria::qm16, class Order = order::shuffled> class accelerated_gauss_seidel {
@@ -146,7 +154,8 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> class
 
   static void validate(const parameters& p, std::string_view where) {
     gauss_seidel::validate(p.gauss_seidel_parameters(), where);
-    require(p.depth >= 1 && p.depth <= 50, where, "solver depth (Anderson history) must lie in [1, 50]", p.depth);
+    require(p.depth >= 1 && p.depth <= anderson_history::max_depth, where,
+            "solver depth (Anderson history) must lie in [1, 50]", p.depth);
     require(p.period >= 1 && p.period <= 1000, where, "solver period must lie in [1, 1000]", p.period);
   }
 
