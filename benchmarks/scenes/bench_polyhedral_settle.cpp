@@ -115,7 +115,8 @@ template <class config, class world_config = config> void settle_one(const optio
     window_detect += r.detection_seconds;
     contacts = long(r.contacts);
     const double ke = w.kinetic_energy() / energy_scale;
-    for (std::size_t i = 0; i < w.body_count(); ++i) {
+    // The largest displacements of the window, for the trace only (not in the untraced timing).
+    for (std::size_t i = 0; o.trace > 0 && i < w.body_count(); ++i) {
       window_speed = std::max(window_speed, double(w.bodies().velocity[i].norm()) / beads.r_min);
       window_spin =
           std::max(window_spin, double(w.bodies().angular_velocity[i].norm() * w.bounding_radius(i)) / beads.r_min);
