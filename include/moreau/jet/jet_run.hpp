@@ -196,6 +196,8 @@ struct jet_run {
   double canon_area = 0;             ///< S = π R_c² [m²]
   std::size_t beads_removed = 0;     ///< by the sinks [-]
   run_totals flight{};               ///< cost and accuracy of the flight
+  std::uint64_t resumed_from_step = 0;  ///< the flight step a restart continued from (0: from launch) [-]
+  std::uint64_t steps_in_process = 0;   ///< flight steps this process took (after a restart: the rest) [-]
   double deposit_seconds = 0, settle_seconds = 0, flight_seconds = 0;  ///< wall time per phase [s]
   std::optional<target_sensor> sensor; ///< rings and F(t)
   std::optional<exit_record> exit;     ///< with a launch by the stream: the beads at the exit plane

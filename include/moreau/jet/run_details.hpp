@@ -46,6 +46,9 @@ inline void write_run_details(std::ostream& os, const jet_run& run, const jet_re
            s.phases.granulometry_matches() ? "matches" : "DIFFERS");
   print_to(os, "flight: v0 %.2f m/s, dt %.3g s, mean drag length %.3f m, %zu beads removed by the sinks\n",
            run.exit_velocity, run.time_step, s.mean_drag_length, run.beads_removed);
+  print_to(os, "flight steps: %llu in all, %llu in this process, resumed from step %llu\n",
+           static_cast<unsigned long long>(run.flight.steps), static_cast<unsigned long long>(run.steps_in_process),
+           static_cast<unsigned long long>(run.resumed_from_step));
   print_to(os, "footprint: window [%.3f, %.3f] us (plateau level %.2f N), F = %.3f N (%.3f N inside %.1f mm)\n",
            r.profile.window_begin * 1e6, r.profile.window_end * 1e6, r.window.level, r.profile.mean_force,
            r.profile.mean_force_in_rings, run.parameters.rings.max_radius * 1e3);

@@ -529,7 +529,9 @@ void launch_and_fly(World& w, jet_run& run, const jet_walls& walls, std::uint64_
   const std::uint64_t progress_every = std::max<std::uint64_t>(1, steps / 50);
   std::uint64_t first = 0;
   if (!p.restart_file.empty()) first = detail::restore_flight(w, run, sinks, p.restart_file);
+  run.resumed_from_step = first;
   for (std::uint64_t k = first; k < steps && w.body_count() > 0; ++k) {
+    ++run.steps_in_process;
     if (k % progress_every == 0) progress(std::min(1.0, double(k) / double(steps)));
     step_report r = w.step(run.time_step);
     const auto t_obs = std::chrono::steady_clock::now();
