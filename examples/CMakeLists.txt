@@ -29,8 +29,9 @@ endforeach()
 # The composed jet of the README builds and runs on a short column (tests/physics/jet/composed_jet.cpp
 # checks its physics); the result line is its output.
 if(MOREAU_BUILD_TESTS AND TARGET custom_jet)
-  add_test(NAME example.custom_jet COMMAND custom_jet --column 1.5 --h 3)
-  set_tests_properties(example.custom_jet PROPERTIES PASS_REGULAR_EXPRESSION "force_n=[0-9.]+ .*momentum_balance=")
+  add_test(NAME example.custom_jet
+           COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:custom_jet> "-D ARGS=--column;1.5;--h;3"
+                   "-D EXPECT=force_n=[0-9.]+ .*momentum_balance=" -P ${PROJECT_SOURCE_DIR}/tests/examples/run_and_match.cmake)
 endif()
 
 # Under MPI the study's runs are spread over 2 ranks and rank 0 writes the study.csv of one process
@@ -72,4 +73,9 @@ if(MOREAU_BUILD_TESTS AND TARGET awj_jet)
   add_test(NAME example.awj_jet_restart
            COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:awj_jet> -D DIR=${CMAKE_CURRENT_BINARY_DIR}
                    -P ${PROJECT_SOURCE_DIR}/tests/examples/awj_restart.cmake)
+  # A study killed half-way resumes from its finished runs to the same study.csv.
+  add_test(NAME example.awj_study_resume
+           COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:awj_jet> -D DIR=${CMAKE_CURRENT_BINARY_DIR}/study_resume
+                   -P ${PROJECT_SOURCE_DIR}/tests/examples/awj_study_resume.cmake)
+  set_tests_properties(example.awj_study_resume PROPERTIES COST 60)
 endif()

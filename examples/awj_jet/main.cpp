@@ -39,6 +39,8 @@ void print_help() {
               "water stream: --tube-length, --stream, --entry-speed)");
   std::printf("  %-18s %-6s %s\n", "--study", "paper", "the paper's parameter study: Cv = 0 at h = 0, 3 .. 10 mm; h = 10 mm at Cv = 1 .. 5 %");
   std::printf("  %-18s %-6s %s\n", "--out", "dir", "folder of every file written (default .)");
+  std::printf("  %-18s %-6s %s\n", "--keep-runs", "", "a study keeps its finished runs in <out>/runs/ after study.csv (default: removed then;");
+  std::printf("  %-18s %-6s %s\n", "", "", "a study killed half-way resumes from them when run again with the same arguments)");
   std::printf("  %-18s %-6s %s\n", "--csv", "file", "write F(t) of a single run as t_s,F_N");
   std::printf("  %-18s %-6s %s\n", "--plots", "", "single run: rings.csv, force.csv and, with gnuplot, rings.png, force.png (a study always plots)");
   std::printf("  %-18s %-6s %s\n", "", "", "with --diagnostics: impact_*.csv, rings_t.csv (ring pressures against t) and their PNGs");
@@ -119,9 +121,14 @@ int run_program(const jet::jet_parameters& p, const jet::point_options& point, b
         awj_plots::ring_profile(out_dir, name, title, r.double_fit.has_value());
       }
       awj_plots::study(out_dir);
+      std::size_t stored = 0;
+      for (const auto& r : results) stored += r.stored_runs;
       std::printf("study: %zu points x %d seeds on %d x %u jobs in %.1f s; wrote %s\n", points.size(), point.seeds,
                   ranks, point.jobs, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                   (out_dir / "study.csv").string().c_str());
+      if (!point.run_store.empty())
+        std::printf("study: %zu of %zu runs taken from %s (finished before)\n", stored,
+                    points.size() * std::size_t(point.seeds), point.run_store.string().c_str());
       return 0;
     }
 
@@ -231,7 +238,7 @@ int main(int argc, char** argv) {
 #endif
   jet::jet_parameters p;
   jet::point_options point{.jobs = std::max(1u, std::thread::hardware_concurrency())};
-  bool study = false, plots = false;
+  bool study = false, plots = false, keep_runs = false;
   std::filesystem::path out_dir = ".";
   std::string csv, vtk_prefix, launch = "homogeneous";
   double vtk_every = 500;
@@ -246,6 +253,7 @@ int main(int argc, char** argv) {
       if (flag == "--out") out_dir = jet::flag_value(argc, argv, i);
       else if (flag == "--csv") csv = jet::flag_value(argc, argv, i);
       else if (flag == "--plots") plots = true;
+      else if (flag == "--keep-runs") keep_runs = true;
       else if (flag == "--vtk") vtk_prefix = jet::flag_value(argc, argv, i);
       else if (flag == "--vtk-every") vtk_every = jet::read_number(flag, jet::flag_value(argc, argv, i), 1, 1e9);
       else if (flag == "--launch") {
@@ -264,8 +272,14 @@ int main(int argc, char** argv) {
   if (ranks > 1 && !study)
     fail("only --study spreads its runs over MPI ranks; run one point in one process (ranks " +
          std::to_string(ranks) + ")");
-  return launch == "canon-flow"
-             ? run_program<jet::canon_flow_jet_config>(p, point, study, plots, out_dir, csv, vtk_prefix, vtk_every,
-                                                      rank, ranks)
-             : run_program<jet::jet_config>(p, point, study, plots, out_dir, csv, vtk_prefix, vtk_every, rank, ranks);
+  // A study keeps each finished run in <out>/runs/ until study.csv is written: a study killed
+  // half-way and run again with the same arguments flies only what was not finished.
+  if (study && ranks == 1 && !point.diagnostics) point.run_store = out_dir / "runs";
+  const int code =
+      launch == "canon-flow"
+          ? run_program<jet::canon_flow_jet_config>(p, point, study, plots, out_dir, csv, vtk_prefix, vtk_every, rank,
+                                                   ranks)
+          : run_program<jet::jet_config>(p, point, study, plots, out_dir, csv, vtk_prefix, vtk_every, rank, ranks);
+  if (code == 0 && !point.run_store.empty() && !keep_runs) std::filesystem::remove_all(point.run_store);
+  return code;
 }

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -27,6 +28,7 @@
 #include <moreau/jet/exit_statistics.hpp>
 #include <moreau/jet/impact_diagnostics.hpp>
 #include <moreau/jet/jet_run.hpp>
+#include <moreau/jet/run_store.hpp>
 #include <moreau/post/double_gaussian_fit.hpp>
 #include <moreau/scene/observers.hpp>
 
@@ -47,6 +49,7 @@ struct study_point {
   std::optional<exit_statistics> exit;             ///< the seeds' exit crossings, with a launch by the stream
   std::optional<erosion_result> erosion;           ///< with point_options::erosion
   double wall_s = 0;                               ///< wall time of the point [s]
+  std::size_t stored_runs = 0;                     ///< runs taken from point_options::run_store, not flown [-]
 };
 
 /// How a point is run.
@@ -56,6 +59,9 @@ struct point_options {
   bool diagnostics = false;  ///< sample the impact (impact_diagnostics) during each flight
   footprint_fit fit = footprint_fit::single;  ///< also fit the double Gaussian to the pooled rings
   erosion_options erosion{};  ///< with a model: record the target impacts and compute the erosion
+  /// Folder of finished runs (run_store.hpp): each run is written there as it finishes, and a run
+  /// already there is read instead of flown, so a study killed half-way resumes. Empty: none.
+  std::filesystem::path run_store{};
 };
 
 [[nodiscard]] inline impact_diagnostics_parameters diagnostics_parameters(const jet_parameters& p) {
@@ -142,6 +148,16 @@ template <class Config = jet_config, class Progress = no_progress, class Observe
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = std::size_t(o.seeds);
   constexpr bool user_observer = !std::is_same_v<std::remove_cvref_t<Observer>, null_observer>;
+  std::optional<run_store> store;
+  if (!o.run_store.empty()) {
+    require(!user_observer && !o.diagnostics && p.checkpoint_every == 0 && p.restart_file.empty(),
+            "moreau::jet::run_point",
+            "a store of finished runs keeps the runs, not what an observer, the diagnostics or a checkpoint saw; "
+            "run_store",
+            o.run_store.string());
+    store.emplace(run_store_for<Config>(o.run_store));
+  }
+  std::atomic<std::size_t> stored{0};
   const unsigned jobs = user_observer ? 1u : o.jobs;
   std::vector<std::optional<jet_run>> runs(n);
   std::vector<std::optional<impact_diagnostics>> impact(n);
@@ -152,6 +168,12 @@ template <class Config = jet_config, class Progress = no_progress, class Observe
     q.seed = p.seed + std::uint64_t(k);
     q.record_impacts = q.record_impacts || o.erosion.model != erosion_model::none;
     if (o.diagnostics) impact[k].emplace(diagnostics_parameters(q));
+    if (store)
+      if (auto kept = store->load(q)) {
+        runs[k].emplace(std::move(*kept));
+        ++stored;
+        return;
+      }
     detail::flight_observer<std::remove_reference_t<Observer>> both{observer, impact[k] ? &*impact[k] : nullptr};
     runs[k].emplace(run_jet<Config>(
         q,
@@ -163,9 +185,11 @@ template <class Config = jet_config, class Progress = no_progress, class Observe
           progress(sum / double(n));
         },
         both));
+    if (store) store->save(*runs[k]);
   });
   std::vector<jet_run> done;
   for (auto& run : runs) done.push_back(std::move(*run));
+  out.stored_runs = stored;
   return detail::analyze_point(std::move(out), std::move(done), impact,
                                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), o.fit,
                                o.erosion);

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -138,8 +139,17 @@ TEST_CASE("a jet flight checkpointed and restarted gives the run's sensor histor
   CHECK(checkpointed.sensor->forces() == whole.sensor->forces());    // writing changes nothing
   jet::jet_parameters again = p;
   again.restart_file = first.checkpoint_file;  // the last file written: step 200 × ⌊steps/200⌋
-  const jet::jet_run restarted = jet::run_jet<cheap_jet>(again);
+  std::size_t observed_steps = 0;              // counted here, not by the run
+  const jet::jet_run restarted =
+      jet::run_jet<cheap_jet>(again, jet::no_progress{}, [&](const auto&, const step_report&) { ++observed_steps; });
   std::remove(first.checkpoint_file.c_str());
+  // The same history from a run that ignored the file and flew from launch would prove nothing:
+  // the restarted flight takes only the steps after the last checkpoint.
+  const std::size_t last_checkpoint = steps / 200 * 200;
+  CHECK(restarted.resumed_from_step == last_checkpoint);
+  CHECK(observed_steps == steps - last_checkpoint);
+  CHECK(restarted.steps_in_process == steps - last_checkpoint);
+  CHECK(whole.steps_in_process == steps);
   CHECK(restarted.sensor->forces() == whole.sensor->forces());
   CHECK(restarted.sensor->times() == whole.sensor->times());
   CHECK(restarted.beads_removed == whole.beads_removed);
@@ -147,6 +157,53 @@ TEST_CASE("a jet flight checkpointed and restarted gives the run's sensor histor
   CHECK(jet::analyze(restarted).fit.gaussian_radius == jet::analyze(whole).fit.gaussian_radius);
   // A study or an ensemble of seeds refuses a checkpoint file (one file per run).
   CHECK_THROWS_WITH(jet::run_point<cheap_jet>(first, {.seeds = 2}), Catch::Matchers::Contains("one seed"));
+}
+
+// A study killed half-way resumes (jet/run_store.hpp): a study stopped after its first point (here
+// by an exception from `done`, as a kill would, the point's runs already in the folder) and run
+// again flies only the second point and writes the uninterrupted study's CSV, wall time aside. A
+// run of other parameters is refused with the field named; a file cut short, with the file named.
+TEST_CASE("a study stopped after its first point resumes from the stored runs to the same CSV", "[jet][study][resume]") {
+  std::vector<jet::jet_parameters> points(2, short_column());
+  points[1].standoff = 4e-3;
+  const std::filesystem::path folder = "moreau_test_study_runs";
+  std::filesystem::remove_all(folder);
+  const auto csv_without_wall = [](const std::vector<jet::study_point>& results) {
+    std::ostringstream out;
+    jet::write_study_csv(out, results);
+    std::istringstream in(out.str());
+    std::string text, line;
+    while (std::getline(in, line)) text += line.substr(0, line.rfind(',')) + "\n";  // wall_s is the last column
+    return text;
+  };
+  const jet::point_options plain{.seeds = 2, .jobs = 1};
+  const auto uninterrupted = jet::run_study<cheap_jet>(points, plain, [](const auto&, std::size_t, std::size_t) {});
+  jet::point_options stored = plain;
+  stored.run_store = folder;
+  struct stopped {};
+  CHECK_THROWS_AS(jet::run_study<cheap_jet>(points, stored, [](const auto&, std::size_t, std::size_t) { throw stopped{}; }),
+                  stopped);
+  std::size_t files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(folder)) files += f.path().extension() == ".run";
+  CHECK(files == 2);  // the first point's two seeds
+  const auto resumed = jet::run_study<cheap_jet>(points, stored, [](const auto&, std::size_t, std::size_t) {});
+  CHECK(resumed[0].stored_runs == 2);
+  CHECK(resumed[1].stored_runs == 0);
+  CHECK(csv_without_wall(resumed) == csv_without_wall(uninterrupted));
+  CHECK(resumed[1].runs[1].sensor->forces() == uninterrupted[1].runs[1].sensor->forces());
+  const auto again = jet::run_study<cheap_jet>(points, stored, [](const auto&, std::size_t, std::size_t) {});
+  CHECK(again[0].stored_runs + again[1].stored_runs == 4);  // everything from the folder now
+  CHECK(csv_without_wall(again) == csv_without_wall(uninterrupted));
+
+  jet::jet_parameters other = points[0];
+  other.water_friction = 0.3;
+  CHECK_THROWS_WITH(jet::run_point<cheap_jet>(other, stored), Catch::Matchers::Contains("water_friction=0.29999"));
+  const auto file = jet::run_store_for<cheap_jet>(folder).file_of(points[0]);
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+  CHECK_THROWS_WITH(jet::run_point<cheap_jet>(points[0], stored), Catch::Matchers::Contains(file.string()));
+  CHECK_THROWS_WITH(jet::run_point<cheap_jet>(points[0], {.seeds = 1, .diagnostics = true, .run_store = folder}),
+                    Catch::Matchers::Contains("a store of finished runs keeps the runs"));
+  std::filesystem::remove_all(folder);
 }
 
 // A run packed to bytes and back (jet/run_transfer.hpp, what an MPI rank sends rank 0) is analysed
