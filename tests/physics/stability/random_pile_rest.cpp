@@ -35,7 +35,7 @@ TEST_CASE("a random settled pile rests for 1e5 steps when solved to 1e-6: creep 
     double max_gain = 0;
     for (int k = 0; k < 100000; ++k) {
       w.step(5e-4);
-      if (k % 1000 == 0) max_gain = std::max(max_gain, w.kinetic_energy() + w.potential_energy() - e0);
+      max_gain = std::max(max_gain, w.kinetic_energy() + w.potential_energy() - e0);  // every step: no transient unseen
     }
     double creep = 0;
     for (std::size_t i = 0; i < w.body_count(); ++i) creep = std::max(creep, (w.bodies().position[i] - x0[i]).norm());
