@@ -57,7 +57,20 @@ moreau_add_catch_binary(unit moreau_unit_tests "unit." 1)
 moreau_add_catch_binary(physics moreau_physics_tests "physics." 10)
 # golden/: bit-identity guard (state hashes against committed values), Release builds only: the
 # sanitize preset neither builds nor runs it (its tests are unit.* and physics.*).
-moreau_add_catch_binary(golden moreau_golden_tests "golden." 60)
+# Golden values are bits of the non-FMA rounding: a build whose flags fuse multiply-adds (the
+# `native` preset) gets one disabled test that says so instead of hashes that cannot match.
+include(CheckCXXSourceCompiles)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" moreau_build_type)
+set(CMAKE_REQUIRED_FLAGS "${CMAKE_CXX_FLAGS_${moreau_build_type}}")
+check_cxx_source_compiles("#ifdef __FMA__\n#error fma\n#endif\nint main() { return 0; }" MOREAU_BUILD_WITHOUT_FMA)
+unset(CMAKE_REQUIRED_FLAGS)
+if(MOREAU_BUILD_WITHOUT_FMA)
+  moreau_add_catch_binary(golden moreau_golden_tests "golden." 60)
+else()
+  add_test(NAME golden.not_applicable COMMAND ${CMAKE_COMMAND} -E echo "golden values need a build without FMA")
+  set_tests_properties(golden.not_applicable PROPERTIES DISABLED TRUE)
+  message(STATUS "moreau: this build fuses multiply-adds: golden values do not apply, golden.not_applicable is disabled")
+endif()
 # The same numbers on any number of threads: only an OpenMP build has threads to compare.
 if(MOREAU_ENABLE_OPENMP)
   # One at a time, the threads yielding when idle: each case runs up to 3 threads on this 2-core
@@ -106,6 +119,44 @@ add_test(NAME static.compile COMMAND moreau_static_tests)
 # The include graph: no cycle, the layering of DESIGN.md §6 (a CMake script, no build needed).
 add_test(NAME static.include_graph COMMAND ${CMAKE_COMMAND} -D ROOT=${PROJECT_SOURCE_DIR}/include -P
                                            ${CMAKE_CURRENT_SOURCE_DIR}/static/include_graph.cmake)
+
+# Self-contained files (`cmake --build --preset self-contained`, run by .ci/run): every public
+# header compiled alone in a translation unit of its own, and every test file without its unity
+# batch, so a file that compiles only because a neighbour included what it uses fails. Only the
+# front end is the check: -fsyntax-only parses and instantiates every template but writes no
+# object (nothing links these), at half the time of -O0. Not part of `all`.
+file(GLOB_RECURSE moreau_public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/moreau/*.hpp)
+set(moreau_header_units)
+foreach(header ${moreau_public_headers})
+  if((header STREQUAL "moreau/io/fclib.hpp" AND NOT TARGET moreau::hdf5)
+     OR (header STREQUAL "moreau/jet/study_mpi.hpp" AND NOT TARGET moreau::mpi))
+    continue()  # needs an optional dependency this build does not have
+  endif()
+  string(REPLACE "/" "__" unit ${header})
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/self_contained/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${unit} CONTENT "#include <${header}>\n#include <${header}>  // twice: the guard holds\n")
+  list(APPEND moreau_header_units ${unit})
+endforeach()
+file(GLOB_RECURSE moreau_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/threads/*.cpp)
+if(NOT MOREAU_BUILD_WITHOUT_FMA)
+  list(FILTER moreau_test_sources EXCLUDE REGEX "/golden/")
+endif()
+if(TARGET moreau::hdf5)
+  file(GLOB moreau_io_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+  list(APPEND moreau_test_sources ${moreau_io_test_sources})
+endif()
+add_library(moreau_self_contained OBJECT EXCLUDE_FROM_ALL ${moreau_header_units} ${moreau_test_sources})
+target_link_libraries(moreau_self_contained PRIVATE moreau_test_settings Catch2::Catch2)
+foreach(optional moreau::hdf5 moreau::mpi)
+  if(TARGET ${optional})
+    target_link_libraries(moreau_self_contained PRIVATE ${optional})
+  endif()
+endforeach()
+target_compile_options(moreau_self_contained PRIVATE -fsyntax-only)
+set_target_properties(moreau_self_contained PROPERTIES UNITY_BUILD OFF)
 
 # Must-not-compile tests.
 add_subdirectory(fail)

@@ -5,8 +5,12 @@
 // these values in the same commit and says why.
 //
 // The values hold for the Release build on x86-64 without FMA (the `release` preset, SSE2
-// rounding). The `native` preset fuses multiply-adds, so its numbers differ in the last bits
-// (skipped there); the sanitize preset leaves these runs out (tests/CMakeLists.txt).
+// rounding). The `native` preset fuses multiply-adds, so its numbers differ in the last bits:
+// tests/CMakeLists.txt finds that out at configure time and registers golden.not_applicable,
+// disabled, instead of this binary; the sanitize preset leaves these runs out too.
+#ifdef __FMA__
+#error "golden values hold for builds without fused multiply-adds; tests/CMakeLists.txt leaves this file out of FMA builds"
+#endif
 #include <catch2/catch.hpp>
 
 #include <cinttypes>
@@ -61,9 +65,6 @@ void report(const char* name, std::uint64_t h) {
 }  // namespace
 
 TEST_CASE("golden state: sphere beds of 1e3 and 1e4 bodies (defaults)", "[golden]") {
-#ifdef __FMA__
-  SKIP("FMA build: another rounding, no golden values");
-#endif
   world<defaults<double>> small;
   const std::uint64_t h3 = run_bed(small, 1000, 200, 1e-4);
   report("spheres_1e3", h3);
@@ -75,9 +76,6 @@ TEST_CASE("golden state: sphere beds of 1e3 and 1e4 bodies (defaults)", "[golden
 }
 
 TEST_CASE("golden state: frictionless point masses, Hertz-Mindlin with velocity Verlet, mixed shapes", "[golden]") {
-#ifdef __FMA__
-  SKIP("FMA build: another rounding, no golden values");
-#endif
   world<frictionless_point_masses> point_masses;
   const std::uint64_t hf = run_bed(point_masses, 1000, 200, 1e-4);
   report("frictionless_1e3", hf);
@@ -111,9 +109,6 @@ TEST_CASE("golden state: frictionless point masses, Hertz-Mindlin with velocity 
 }
 
 TEST_CASE("golden state: the default AWJ run (h = 10 mm, Cv = 0, 4 mm column, seed 1)", "[golden][jet]") {
-#ifdef __FMA__
-  SKIP("FMA build: another rounding, no golden values");
-#endif
   const jet::jet_run run = jet::run_jet(jet::jet_parameters{});
   const jet::jet_result r = jet::analyze(run);
   io::fnv1a h;
