@@ -198,10 +198,12 @@ double ballistic_gaussian_radius(const jet::jet_parameters& p, double force) {
 // each footprint the fit of its seed-averaged rings (post::pool_profiles).
 // - Momentum: at h = 10 mm the pooled force is the momentum flux ρ S v0 v(h) within 5 % (MODEL.md
 //   §8.2 item 5) and eq. 5 within 5 %; its standard error is 1.1 % (10 seeds: 44.93 ± 0.48 N).
-// - Footprint band: seeds 1–10 at h = 10 mm gave rG = 0.462 ± 0.007 mm and Pmax = 67.1 ± 2.3 MPa
-//   (standard errors), seeds 11–20 0.470 ± 0.009 mm and 65.8 ± 2.6 MPa; 6 seeds have standard
+// - Footprint band (a regression lock: it holds the program to its own past output): seeds 1–10
+//   at h = 10 mm gave rG = 0.462 ± 0.007 mm and Pmax = 67.1 ± 2.3 MPa (standard errors),
+//   seeds 11–20 0.470 ± 0.009 mm and 65.8 ± 2.6 MPa; 6 seeds have standard
 //   errors of about 0.009 mm and 2.9 MPa, and the bands are 4 of them around the first means.
-// - Fluid limit at h = 0 (MODEL.md §8.3): rG/(√2 R) and Pmax/(½ρv0²) measured 0.867 ± 0.021
+// - Fluid limit at h = 0 (MODEL.md §8.3; the ratio bands are regression locks): rG/(√2 R) and
+//   Pmax/(½ρv0²) measured 0.867 ± 0.021
 //   and 1.31 ± 0.07 on seeds 1–10, 0.909 ± 0.031 and 1.22 ± 0.07 on seeds 11–20; the bands are
 //   4 standard errors of 6 seeds around the first. The physics bound that does not rest on a
 //   measurement: the jet is nearer the perfect fluid than the ballistic disc,
@@ -209,9 +211,12 @@ double ballistic_gaussian_radius(const jet::jet_parameters& p, double force) {
 // - Trend (MODEL.md §8.2): rG does not shrink from h = 0 to 10 mm beyond 3 standard errors of
 //   the difference.
 // - Fit quality: at h = 10 mm the pooled correlation is at least the paper's lowest, 98.5 %
-//   (99.68 % on seeds 1–10 and on 11–20); at h = 0 it spreads more (99.87 %, 98.19 %, and 99.47 %
-//   on seeds 1–6), so there the bound is 97 %, which a profile that is no Gaussian breaks (the
-//   ballistic disc fits at 94.7 %).
+//   (99.68 % on seeds 1–10 and on 11–20); at h = 0 it spreads more: 99.87 % and 98.19 % on
+//   seeds 1–10 and 11–20, and on five disjoint 6-seed ensembles (seeds 1–30, awj_jet --h 0
+//   --seeds 6, 2026-12-25) 98.90, 98.78, 99.89, 99.19, 99.35 %: mean 99.22 %, standard
+//   deviation 0.45 %. The bound is 4 deviations below the mean, 97.4 %; a profile that is no
+//   Gaussian breaks it (the ballistic disc fits at 94.7 %). The 98.5 % of the first version lay
+//   within 1.6 deviations of the mean: seeds 11–20 fail it with nothing wrong.
 // About 6 × 8 s + 6 × 2.5 s in Release; left out of the sanitizer run (CMakePresets.json).
 TEST_CASE("default AWJ scene, 6 seeds: momentum, footprint band, fluid limit at h = 0", "[jet][physics]") {
   const std::array<std::uint64_t, 6> seeds{1, 2, 3, 4, 5, 6};
@@ -230,6 +235,7 @@ TEST_CASE("default AWJ scene, 6 seeds: momentum, footprint band, fluid limit at 
                        << r10.fit.correlation_percent << " %");
   CHECK(r10.profile.mean_force / first.force_mass_conservation == Approx(1.0).epsilon(0.05));
   CHECK(r10.profile.mean_force / first.force_eq5 == Approx(1.0).epsilon(0.05));
+  // Regression lock, not physics: a band around this program's own 10-seed means (see above).
   CHECK(r10.fit.gaussian_radius == Approx(0.462e-3).margin(4 * 0.009e-3));
   CHECK(r10.fit.peak_pressure == Approx(67.1e6).margin(4 * 2.9e6));
   CHECK(r10.fit.correlation_percent >= 98.5);
@@ -247,13 +253,41 @@ TEST_CASE("default AWJ scene, 6 seeds: momentum, footprint band, fluid limit at 
                    << " Pa (fluid " << p_fluid << ", ballistic " << p_ballistic << "), ratios "
                    << fluid.gaussian_radius_ratio << ", " << fluid.peak_pressure_ratio);
   CHECK(r0.profile.mean_force / near.runs.front().force_mass_conservation == Approx(1.0).epsilon(0.05));
+  // Physics: the footprint lies between its two limits, the ballistic disc (no lateral transfer)
+  // and the perfect fluid (full spreading), and in the half nearer the fluid on a log scale.
+  CHECK(r0.fit.gaussian_radius > rg_ballistic);
+  CHECK(r0.fit.gaussian_radius < rg_fluid);
+  CHECK(r0.fit.peak_pressure > p_fluid);
+  CHECK(r0.fit.peak_pressure < p_ballistic);
   CHECK(r0.fit.gaussian_radius > std::sqrt(rg_fluid * rg_ballistic));
   CHECK(r0.fit.peak_pressure < std::sqrt(p_fluid * p_ballistic));
+  // Regression lock, not physics: bands around this program's own 10-seed means (see above).
   CHECK(fluid.gaussian_radius_ratio == Approx(0.867).margin(4 * 0.027));
   CHECK(fluid.peak_pressure_ratio == Approx(1.31).margin(4 * 0.09));
-  CHECK(r0.fit.correlation_percent >= 97.0);
+  CHECK(r0.fit.correlation_percent >= 97.4);
   const double difference_se = std::hypot(r0.gaussian_radius_standard_error, r10.gaussian_radius_standard_error);
   CHECK(r10.fit.gaussian_radius > r0.fit.gaussian_radius - 3 * difference_se);
+}
+
+// Eq. 5 against its mass-conservation variant, where they differ by many standard errors: with
+// the air 20 times denser (24.08 kg/m³, λ̄ ≈ 43 mm) at h = 10 mm, eq. 5 (ρ S v0² e^(−2h/λ), every
+// bead slowed as the one at the front) gives 29.0–29.4 N and mass conservation (ρ S v0 v(h), a
+// steady stream: the flux stays, the speed drops) 36.6–36.8 N. The model is the stream: drag acts
+// from the exit plane on, and the beads behind keep coming at v0. Measured, 3-seed ensembles
+// (seeds 1–3, 4–6, 7–9 here and three at 12.04 kg/m³, 2026-12-25): F/F_mc = 0.986, 1.025, 1.016
+// (and 1.003, 1.026, 0.986), standard deviation 0.021; F/F_eq5 = 1.245, 1.285, 1.281. The bounds
+// are 4 of those deviations: F within 8.4 % of mass conservation and more than 8.4 % above eq. 5.
+// About 3 × 7 s in Release.
+TEST_CASE("in a strong drag the force follows mass conservation, not eq. 5", "[jet][physics]") {
+  jet::jet_parameters p;
+  p.air_density = 24.08;
+  const auto r = jet::run_point<jet::jet_config>(p, {.seeds = 3, .jobs = 2});
+  const auto& first = r.ensemble.runs.front();
+  const double force = r.ensemble.pooled.profile.mean_force;
+  INFO("F " << force << " N, mass conservation " << first.force_mass_conservation << " N, eq. 5 "
+            << first.force_eq5 << " N");
+  CHECK(force / first.force_mass_conservation == Approx(1.0).margin(4 * 0.021));
+  CHECK(force / first.force_eq5 > 1 + 4 * 0.021);
 }
 
 // Trend of MODEL.md §8.2: F rises with Cv. At h = 0, Cv = 5 % raises the mixture density by
@@ -293,14 +327,20 @@ TEST_CASE("the industrial jet at 855 m/s stays on the right side of the target",
   const double plane = -p.standoff;
   double lowest = 1;
   bool finite = true;
+  double first_step_speed = -1;  // the fastest bead after the first flight step
   const auto watch = [&](const world<jet::jet_config>& w, const step_report&) {
+    if (first_step_speed < 0)
+      for (std::size_t i = 0; i < w.body_count(); ++i)
+        first_step_speed = std::max(first_step_speed, double(w.bodies().velocity[i].norm()));
     for (std::size_t i = 0; i < w.body_count(); ++i) {
       lowest = std::min(lowest, w.bodies().position[i].z() - w.bodies().shape[i].radius - plane);
       finite = finite && math::all_finite(w.bodies().position[i]);
     }
   };
   const auto run = jet::run_jet(p, jet::no_progress{}, watch);
-  CHECK(run.exit_velocity == Approx(0.98 * std::sqrt(2 * 380e6 / 1000.0)));
+  // Bernoulli with C_vel = 0.98: 0.98 √(2 · 380 MPa / 1000 kg/m³) = 854.34 m/s, carried by the
+  // beads themselves (one step of drag takes a few 1e-6 of it).
+  CHECK(first_step_speed == Approx(854.34).epsilon(1e-4));
   CHECK(finite);
   CHECK(lowest > -1e-3 * p.bead_diameter_min);
   CHECK(run.flight.unconverged_steps == 0);

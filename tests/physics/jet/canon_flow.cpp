@@ -4,6 +4,7 @@
 // exit record survives packing; checkpoints are refused with it.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -51,18 +52,26 @@ TEST_CASE("canon flow: the beads leave the tube once, and denser abrasive leaves
     CHECK(r->exit->water_to_stream > 0.7);
     CHECK(r->exit->water_to_stream < 1.0);
     CHECK(jet::result_line(*r).find("exit_velocity_ratio=") != std::string::npos);
-    // The radial distribution: every crossing in one ring, the density averaging 1 over the bore.
+    // The radial distribution against the raw crossings: every crossing in one ring, and the
+    // density profile's second moment, Σ density_i A_i/(πR²) (r_in² + r_out²)/2, is the raw
+    // abrasive ⟨r²⟩ to within the binning error, at most half the widest ring's r_out² − r_in².
     std::size_t crossings = 0;
-    double mean_density = 0, inner = 0;
+    double binned_r2 = 0, inner = 0, widest = 0, raw_r2 = 0;
     const double R = r->runs.front().parameters.canon_diameter / 2;
     for (std::size_t i = 0; i < r->exit->ring_outer_radius.size(); ++i) {
       crossings += r->exit->abrasive_count[i] + r->exit->water_count[i];
       const double outer = r->exit->ring_outer_radius[i];
-      mean_density += r->exit->abrasive_density[i] * (outer * outer - inner * inner) / (R * R);
+      const double band = outer * outer - inner * inner;
+      binned_r2 += r->exit->abrasive_density[i] * band / (R * R) * (outer * outer + inner * inner) / 2;
+      widest = std::max(widest, band);
       inner = outer;
     }
+    for (const auto& run : r->runs)
+      for (const auto& e : run.exit->crossings)
+        if (e.abrasive) raw_r2 += e.radius * e.radius / double(r->exit->abrasive.beads);
     CHECK(crossings == r->exit->abrasive.beads + r->exit->water.beads);
-    CHECK(mean_density == Approx(1.0).epsilon(1e-12));
+    CHECK(std::abs(binned_r2 - raw_r2) <= widest / 2);
+    CHECK(r->exit->abrasive_rms_radius * r->exit->abrasive_rms_radius == Approx(raw_r2).epsilon(1e-12));
   }
   INFO("ratio: light " << light.exit->abrasive_to_water << ", heavy " << heavy.exit->abrasive_to_water);
   CHECK(light.exit->abrasive_to_water - heavy.exit->abrasive_to_water > 0.03);

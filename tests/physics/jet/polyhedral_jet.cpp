@@ -8,7 +8,7 @@
 using namespace moreau;
 
 // A small jet with polyhedral garnet (30 beads, Cv = 20 %, h = 3 mm): the grains are in the
-// sample, eq. M makes its mass ρ_mix V exactly, and since every bead stops on the target the
+// sample, eq. M makes the bodies' masses add up to ρ_mix V, and since every bead stops on the target the
 // impulse the target receives is the sample's momentum M v0, less the few per mille that air
 // drag takes over h (v(h) = v0 exp(−h/λ̄)), and beads caught in the canon. A sample this small
 // scatters, measured over seeds 1–12 with both deposit searches (before and after 2026-12-23):
@@ -22,16 +22,22 @@ TEST_CASE("polyhedral jet: grains in the sample, target impulse = sample momentu
   p.bead_count = 30;
   p.abrasive_volume_ratio = 0.2;
   p.standoff = 3e-3;
-  const auto run = jet::run_jet<jet::polyhedral_jet_config>(p);
+  double sample_mass = 0;  // Σ m_i of the bodies in flight, read off the world at the first step
+  const auto first_step = [&](const auto& w, const step_report&) {
+    if (sample_mass > 0) return;
+    for (std::size_t i = 0; i < w.body_count(); ++i) sample_mass += 1 / double(w.bodies().inverse_mass[i]);
+  };
+  const auto run = jet::run_jet<jet::polyhedral_jet_config>(p, jet::no_progress{}, first_step);
   const auto& s = run.sample;
   REQUIRE(s.beads + s.dropped == 30);
   REQUIRE(s.beads >= 25);
   CHECK(s.phases.abrasive_count >= 3);
   CHECK(s.phases.achieved_volume_ratio >= 0.1);
   CHECK(s.phases.achieved_volume_ratio <= 0.26);
-  CHECK(s.phases.mixture_density ==
-        Approx(s.phases.achieved_volume_ratio * 4100 + (1 - s.phases.achieved_volume_ratio) * 1000).epsilon(1e-12));
-  const double mass = s.phases.mixture_density * s.volume;
+  // Eq. M: the water beads' density makes the bodies' masses add up to ρ_mix V, ρ_mix the
+  // mixture of the Cv achieved (and not ρ_wb V nor the garnet counted twice).
+  const double mass = (s.phases.achieved_volume_ratio * 4100 + (1 - s.phases.achieved_volume_ratio) * 1000) * s.volume;
+  CHECK(sample_mass == Approx(mass).epsilon(1e-9));
   double impulse = 0;
   const auto& sensor = *run.sensor;
   for (std::size_t k = 0; k < sensor.step_count(); ++k) impulse += sensor.forces()[k] * run.time_step;

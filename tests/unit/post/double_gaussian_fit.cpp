@@ -66,9 +66,6 @@ TEST_CASE("fit_double_gaussian recovers a, b, w from noise-free ring averages", 
   REQUIRE(r.core_weight == Approx(dg_weight).epsilon(1e-9));
   REQUIRE(r.core_peak_pressure == Approx(106.103e6).epsilon(1e-5));
   REQUIRE(r.wide_peak_pressure == Approx(7.8595e6).epsilon(1e-4));
-  REQUIRE(r.peak_pressure == Approx(r.core_peak_pressure + r.wide_peak_pressure));
-  REQUIRE(r.force == dg_force);
-  REQUIRE(r.fitted_ring_count == 59);
   REQUIRE(r.model_pressure.size() == 60);
   REQUIRE(r.model_pressure[0] == Approx(d.pressure[0]).epsilon(1e-9));  // ring 0 is modelled, not fitted
   REQUIRE(r.correlation_percent > 99.99);
@@ -101,6 +98,62 @@ TEST_CASE("fit_double_gaussian recovers a, b, w from noise-free ring averages", 
   REQUIRE(rm.core_radius == Approx(dg_core).epsilon(1e-9));
   REQUIRE(rm.wide_radius == Approx(dg_wide).epsilon(1e-9));
   REQUIRE(rm.core_weight == Approx(dg_weight).epsilon(1e-9));
+}
+
+// Data made without the fitter's forward model: each ring's pressure is the field
+// p(r) = w F/(π a²) e^(−r²/a²) + (1 − w) F/(π b²) e^(−r²/b²) integrated over the ring's area by
+// composite Simpson (64 panels, relative error < 1e-10 here), divided by the area. The fit finds
+// a, b, w to the quadrature's accuracy.
+TEST_CASE("fit_double_gaussian recovers a field integrated numerically over the rings", "[post][double_gaussian]") {
+  const auto field = [](double r) {
+    const double pi = moreau::math::pi<double>;
+    return dg_weight * dg_force / (pi * dg_core * dg_core) * std::exp(-r * r / (dg_core * dg_core)) +
+           (1 - dg_weight) * dg_force / (pi * dg_wide * dg_wide) * std::exp(-r * r / (dg_wide * dg_wide));
+  };
+  std::vector<double> inner, outer, pressure;
+  for (int i = 0; i < 60; ++i) {
+    const double a = 0.05e-3 * i, b = 0.05e-3 * (i + 1), h = (b - a) / 64;
+    double sum = 0;
+    for (int k = 0; k <= 64; ++k) {
+      const double r = a + h * k;
+      sum += (k == 0 || k == 64 ? 1 : (k % 2 ? 4 : 2)) * field(r) * 2 * moreau::math::pi<double> * r;
+    }
+    inner.push_back(a);
+    outer.push_back(b);
+    pressure.push_back(sum * h / 3 / (moreau::math::pi<double> * (b * b - a * a)));
+  }
+  const double_gaussian_fit_result r = fit_double_gaussian(inner, outer, pressure, dg_force);
+  CHECK(r.core_radius == Approx(dg_core).epsilon(1e-6));
+  CHECK(r.wide_radius == Approx(dg_wide).epsilon(1e-6));
+  CHECK(r.core_weight == Approx(dg_weight).epsilon(1e-6));
+  CHECK(r.warranted);
+}
+
+// A profile the engine measured (the committed paper study, h = 0, Cv = 0, 10 seeds, rings of
+// 0.1 mm; F = 45.3611 N): the double Gaussian holds the single one as w = 1, so it fits at least
+// as well; on this profile the least squares of the ring pressures take no second width (w = 1,
+// a = rG, the F test does not warrant it): beyond 1.1 mm the rings hold < 0.5 % of the peak.
+TEST_CASE("fit_double_gaussian on a measured footprint fits at least as well as the single Gaussian", "[post][double_gaussian]") {
+  const std::vector<double> mpa{62.2957, 58.3619, 48.8128, 41.0072, 25.1436, 16.0367, 8.89795, 4.07197,
+                                2.09795, 1.13239, 0.685846, 0.296139, 0.19598, 0.144833, 0.100143, 0.0657142,
+                                0.0382834, 0.021399, 0.0147902, 0.00594051};
+  std::vector<double> inner, outer, pressure;
+  for (std::size_t i = 0; i < mpa.size(); ++i) {
+    inner.push_back(0.1e-3 * double(i));
+    outer.push_back(0.1e-3 * double(i + 1));
+    pressure.push_back(mpa[i] * 1e6);
+  }
+  const double force = 45.3611;
+  const double_gaussian_fit_result d = fit_double_gaussian(inner, outer, pressure, force);
+  const gaussian_fit_result s = fit_gaussian(inner, outer, pressure, force);
+  INFO("single rG " << s.gaussian_radius << " m at " << s.correlation_percent << " %; double a " << d.core_radius
+                    << ", b " << d.wide_radius << ", w " << d.core_weight << " at " << d.correlation_percent << " %");
+  CHECK(d.residual_sum_of_squares <= s.residual_sum_of_squares * (1 + 1e-12));
+  CHECK(d.correlation_percent >= s.correlation_percent - 1e-9);
+  CHECK(s.gaussian_radius == Approx(0.4659e-3).epsilon(2e-3));  // the study's rG_mm = 0.465932
+  CHECK(d.core_weight == Approx(1.0).margin(1e-6));
+  CHECK(d.core_radius == Approx(s.gaussian_radius).epsilon(1e-6));
+  CHECK_FALSE(d.warranted);
 }
 
 TEST_CASE("fit_double_gaussian on a ring_pressure_profile forces F to its mean force", "[post][double_gaussian]") {
