@@ -38,6 +38,7 @@ TEMPLATE_TEST_CASE("a coloured step gives the same state on 1, 2 and 3 threads",
   const auto deposit = generation::deposit_in_cylinder(radii, {.cylinder_radius = R, .seed = 4});
   std::uint64_t hash[3] = {};
   std::uint64_t sweeps[3] = {};
+  int team[3] = {};  // the largest team that swept, as the solver saw it
   std::size_t contacts = 0;
   for (int threads = 1; threads <= 3; ++threads) {
     set_threads(threads);
@@ -48,7 +49,11 @@ TEMPLATE_TEST_CASE("a coloured step gives the same state on 1, 2 and 3 threads",
     w.add(boundaries::cylinder<double>{.axis = {0, 0, 1}, .radius = R, .length = 0.2}, m);
     for (std::size_t i = 0; i < radii.size(); ++i)
       if (!std::isnan(deposit.centres[i].x())) w.add_body({radii[i]}, {.position = deposit.centres[i], .material = m});
-    for (int k = 0; k < 60; ++k) sweeps[threads - 1] += w.step(1e-4).solver.iterations;
+    for (int k = 0; k < 60; ++k) {
+      const step_report r = w.step(1e-4);
+      sweeps[threads - 1] += r.solver.iterations;
+      team[threads - 1] = std::max(team[threads - 1], r.solver.threads);
+    }
     hash[threads - 1] = io::state_hash(w);
     contacts = w.last_report().contacts;
   }
@@ -60,6 +65,9 @@ TEMPLATE_TEST_CASE("a coloured step gives the same state on 1, 2 and 3 threads",
   CHECK(sweeps[2] == sweeps[0]);
   CHECK(hash[1] == hash[0]);
   CHECK(hash[2] == hash[0]);
+  CHECK(team[0] == 1);  // the same bits from runs that all stayed on one thread would prove nothing
+  CHECK(team[1] == 2);
+  CHECK(team[2] == 3);
 }
 
 // The stored problem's coloured block NLGS (solvers/block_gauss_seidel.hpp) on 1, 2 and 3 threads:
@@ -83,7 +91,9 @@ TEST_CASE("coloured block NLGS gives the same reactions on 1, 2 and 3 threads", 
   Eigen::VectorXd r[3];
   for (int threads = 1; threads <= 3; ++threads) {
     set_threads(threads);
-    CHECK(solver.solve(p, r[threads - 1], params).iterations == 30);
+    const solve_report report = solver.solve(p, r[threads - 1], params);
+    CHECK(report.iterations == 30);
+    CHECK(report.threads == threads);  // the colours ran on that many threads
   }
   set_threads(available_threads());
   CHECK(solvers::natural_map_error(p, r[0]) < 0.5 * solvers::natural_map_error(p, Eigen::VectorXd::Zero(p.free_velocity.size())));

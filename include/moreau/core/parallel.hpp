@@ -36,6 +36,15 @@ inline constexpr bool has_openmp =
 #endif
 }
 
+/// Threads of the team running the calling code: 1 outside a parallel region or without OpenMP.
+[[nodiscard]] inline int team_size() noexcept {
+#if defined(_OPENMP)
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
 /// Sets the threads of the following parallel regions (ignored without OpenMP).
 inline void set_threads(int threads) noexcept {
 #if defined(_OPENMP)

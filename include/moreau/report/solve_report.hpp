@@ -40,6 +40,7 @@ struct solve_report {
   solver_family finished_by = solver_family::gauss_seidel;  ///< who produced the last iterate
   int admm_iterations = 0;   ///< the ADMM part of `iterations`
   int newton_iterations = 0; ///< the semi-smooth Newton part of `iterations`
+  int threads = 1;           ///< the largest thread team that swept (1: every sweep on one thread)
 };
 
 }  // namespace moreau

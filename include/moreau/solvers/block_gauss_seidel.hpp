@@ -89,7 +89,7 @@ template <class Criterion = criteria::natural_map, class Order = order::shuffled
         if constexpr (Order::is_shuffled) moreau::shuffle(order_.begin(), order_.size(), rng);
         if constexpr (is_coloured) {
           moreau::shuffle(colour_sequence_.begin(), colour_sequence_.size(), rng);
-          sweep_coloured(problem, reaction, params);
+          report.threads = std::max(report.threads, sweep_coloured(problem, reaction, params));
         } else {
           sweep_once(problem, reaction, params);
         }
@@ -172,14 +172,22 @@ template <class Criterion = criteria::natural_map, class Order = order::shuffled
     for (const std::size_t a : order_) solve_contact(problem, r, params, a);
   }
 
-  void sweep_coloured(const local_problem& problem, Eigen::VectorXd& r, const parameters& params) const {
+  // Returns the largest thread team that swept a colour.
+  int sweep_coloured(const local_problem& problem, Eigen::VectorXd& r, const parameters& params) const {
     const auto contacts = colouring_.order();
     const auto start = colouring_.group_start();
+    int team = 1;
     for (const std::uint32_t c : colour_sequence_) {
       const std::ptrdiff_t first = std::ptrdiff_t(start[c]), last = std::ptrdiff_t(start[c + 1]);
-      MOREAU_OMP(parallel for schedule(static) if (last - first >= std::ptrdiff_t(parallel_minimum)))
-      for (std::ptrdiff_t k = first; k < last; ++k) solve_contact(problem, r, params, contacts[std::size_t(k)]);
+      MOREAU_OMP(parallel if (last - first >= std::ptrdiff_t(parallel_minimum)))
+      {
+        MOREAU_OMP(single nowait)
+        team = std::max(team, team_size());
+        MOREAU_OMP(for schedule(static))
+        for (std::ptrdiff_t k = first; k < last; ++k) solve_contact(problem, r, params, contacts[std::size_t(k)]);
+      }
     }
+    return team;
   }
 
   convergence_measures measure_prepared(const local_problem& problem, const Eigen::VectorXd& r,

@@ -21,6 +21,7 @@
 // the LMGC90 norms with the full W_αα.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -364,6 +365,7 @@ template <class Criterion = criteria::qm16, class Order = order::shuffled> struc
           measure_sums total;
           for (const measure_sums& s : partial) total.merge(s);
           report.iterations += sweeps;
+          report.threads = std::max(report.threads, team_size());
           report.measures = finish_measures(problem, total);
           report.check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_check).count();
           ++report.checks;
