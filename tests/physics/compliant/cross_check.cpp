@@ -35,9 +35,12 @@ TEST_CASE("Hertz-Mindlin and NSCD agree on a settled pile", "[compliant][cross_c
   const double dt = 0.2 * dem.last_report().critical_time_step;
   for (int k = 0; k < 3000; ++k) dem.step(dt);
   double dem_reaction = 0;
-  for (int k = 0; k < 500; ++k) {
+  // The floor reaction of the relaxed pile rings: averaged over 500 steps (0.5 ms) it read
+  // −0.3 % of the weight in the release build and +2.7 % in the native one (FMA, another path);
+  // over 5 ms, +0.57 % and +0.42 % (2026-12-25).
+  for (int k = 0; k < 5000; ++k) {
     dem.step(dt);
-    dem_reaction += dem.wall_reaction(dem_floor).z() / 500;
+    dem_reaction += dem.wall_reaction(dem_floor).z() / 5000;
   }
 
   const double weight = test::total_mass(nscd) * test::g;
