@@ -21,7 +21,7 @@ set_tests_properties("physics.the AWJ model at h = 0 does not clog, and the targ
                      PROPERTIES COST 52)
 set_tests_properties("physics.projected Jacobi reaches the Gauss-Seidel solution on a settled pile"
                      PROPERTIES COST 47)
-set_tests_properties("physics.reported phase times add up to the measured wall time"
+set_tests_properties("physics.reported phase times are nested inside the measured wall time"
                      PROPERTIES COST 30)
 set_tests_properties("physics.the industrial jet at 855 m/s stays on the right side of the target"
                      PROPERTIES COST 22)

@@ -300,7 +300,7 @@ TEST_CASE("FCLIB reader on 1 000 randomly corrupted copies of a real file", "[io
   const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   REQUIRE(good.size() > 10000);
   split_mix64 rng(23);
-  int refused = 0, read = 0;
+  int refused = 0, read = 0, truncated_refused = 0;
   for (int k = 0; k < 1000; ++k) {
     std::string bytes = good;
     const int flips = 1 + int(rng() % 4);
@@ -308,7 +308,8 @@ TEST_CASE("FCLIB reader on 1 000 randomly corrupted copies of a real file", "[io
       const std::size_t at = std::size_t(rng() % bytes.size());
       bytes[at] = char(bytes[at] ^ char(1 + rng() % 255));
     }
-    if (k % 10 == 0) bytes.resize(std::size_t(rng() % bytes.size()));  // truncated too
+    const bool truncated = k % 10 == 0;
+    if (truncated) bytes.resize(std::size_t(rng() % bytes.size()));  // truncated too
     const fs::path path = dir / "corrupt.hdf5";
     std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
     try {
@@ -317,10 +318,11 @@ TEST_CASE("FCLIB reader on 1 000 randomly corrupted copies of a real file", "[io
       ++read;
     } catch (const moreau::error&) {
       ++refused;
+      truncated_refused += truncated;
     }
   }
-  UNSCOPED_INFO("refused " << refused << ", read " << read);
-  CHECK(refused + read == 1000);
+  UNSCOPED_INFO("refused " << refused << ", read " << read << ", truncated copies refused " << truncated_refused);
+  CHECK(truncated_refused == 100);  // a file cut short is never read as a problem
   CHECK(refused > 0);
   fs::remove_all(dir);
 }

@@ -38,4 +38,15 @@ TEST_CASE("over-relaxed NLGS keeps every impulse in the Coulomb cone", "[nscd][s
   REQUIRE(report.solver.converged);
   CAPTURE(w.kinetic_energy(), report.solver.iterations);
   CHECK(w.wall_reaction(floor).z() == Approx(test::total_mass(w) * test::g).epsilon(2e-3));
+
+  // ω is used: the same pile with ω = 1 takes another path within 50 steps.
+  const auto path = [](double omega) {
+    world<test::nlgs_config> v{{.contact_law = {.friction = 0.4},
+                               .solver = {.tolerance = 1e-3, .sweeps_per_check = 10, .max_checks = 500, .relaxation = omega}}};
+    test::build_pile(v, 300);
+    for (int k = 0; k < 50; ++k) v.step(5e-4);
+    return v.bodies().position;
+  };
+  CHECK(path(1.6) != path(1.0));
+  CHECK(path(1.6) == path(1.6));
 }

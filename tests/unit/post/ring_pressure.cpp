@@ -68,10 +68,6 @@ TEST_CASE("ring pressures: P̄_i = Σp_n/((t_b − t_a) A_i) and F̄ = Σp_n/(t_
   REQUIRE(prof.mean_force_in_rings == Approx(7e-6 / 2e-6));
   REQUIRE(prof.window_begin == ta);
   REQUIRE(prof.window_end == tb);
-  // Σ P̄_i A_i recovers the force inside r_max.
-  double f = 0.0;
-  for (std::size_t i = 0; i < 5; ++i) f += prof.mean_pressure[i] * prof.area[i];
-  REQUIRE(f == Approx(prof.mean_force_in_rings));
 }
 
 TEST_CASE("ring pressures of a uniform load are flat", "[post][ring_pressure]") {

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <moreau/io/vtk.hpp>
 #include <moreau/io/vtk_rings.hpp>
@@ -28,6 +30,27 @@ TEST_CASE("the VTK writer writes every n-th step with all bodies", "[io][vtk]") 
   CHECK_THAT(text.str(), Catch::Matchers::Contains("POINTS 2 double"));
   CHECK_THAT(text.str(), Catch::Matchers::Contains("SCALARS radius double 1"));
   CHECK_THAT(text.str(), Catch::Matchers::Contains("VECTORS velocity double"));
+  // The values, read back: after step 11 (t = 11 ms) body 1 has moved 2 m/s · 11 ms along y,
+  // which gravity does not touch, and still moves at 2 m/s; the radii are the bodies'.
+  const auto numbers_after = [&](const std::string& key, std::size_t count) {
+    std::istringstream at(text.str().substr(text.str().find(key) + key.size()));
+    std::string skip;
+    if (key.rfind("SCALARS", 0) == 0) at >> skip >> skip;  // LOOKUP_TABLE default
+    std::vector<double> v(count);
+    for (double& x : v) at >> x;
+    return v;
+  };
+  const auto points = numbers_after("POINTS 2 double", 6);
+  CHECK(points[0] == 0.0);
+  CHECK(points[3] == 1.0);
+  CHECK(points[4] == Approx(2 * 11e-3).epsilon(1e-8));  // 9 digits written
+  CHECK(points[5] < 1.0);  // falling
+  const auto radius = numbers_after("SCALARS radius double 1", 2);
+  CHECK(radius[0] == 0.01);
+  CHECK(radius[1] == 0.02);
+  const auto velocity = numbers_after("VECTORS velocity double", 6);
+  CHECK(velocity[4] == Approx(2.0).epsilon(1e-12));
+  CHECK(velocity[5] == Approx(-9.81 * 11e-3).epsilon(1e-6));
   for (int k = 0; k < 3; ++k) std::filesystem::remove(prefix + "_00000" + std::to_string(k) + ".vtk");
 }
 

@@ -85,8 +85,9 @@ TEST_CASE("runs are reproducible from the solver seed", "[scene][determinism]") 
     for (int k = 0; k < 200; ++k) w.step(5e-4);
     return w.bodies().position;
   };
-  const auto a = run(1), b = run(1);
+  const auto a = run(1), b = run(1), c = run(2);
   CHECK(a == b);
+  CHECK(a != c);  // the seed is used: a solver that ignored it would give c == a
 }
 
 // Sorting the slots along a Morton curve keeps every body's state and the warm start of its

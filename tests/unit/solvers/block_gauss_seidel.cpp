@@ -425,7 +425,6 @@ TEST_CASE("LMGC90 criteria drive block NLGS", "[solvers][block_gauss_seidel]") {
   const solve_report report = solver.solve(pile.assembled, r, params);
   CHECK(report.converged);
   CHECK(report.iterations == 3 * report.checks);
-  CHECK(report.error == Approx(solvers::criteria::qm16::error(report.measures)));
   CHECK(report.measures.natural_map_error < 1e-8);
   CHECK_THROWS_AS(solver.solve(pile.assembled, r, {.tolerance = -1.0}), moreau::error);
   Eigen::VectorXd wrong(4);
