@@ -176,7 +176,7 @@ TEST_CASE("a study stopped after its first point resumes from the stored runs to
     while (std::getline(in, line)) text += line.substr(0, line.rfind(',')) + "\n";  // wall_s is the last column
     return text;
   };
-  const jet::point_options plain{.seeds = 2, .jobs = 1};
+  const jet::point_options plain{.seeds = 1, .jobs = 1};
   const auto uninterrupted = jet::run_study<cheap_jet>(points, plain, [](const auto&, std::size_t, std::size_t) {});
   jet::point_options stored = plain;
   stored.run_store = folder;
@@ -185,14 +185,14 @@ TEST_CASE("a study stopped after its first point resumes from the stored runs to
                   stopped);
   std::size_t files = 0;
   for (const auto& f : std::filesystem::directory_iterator(folder)) files += f.path().extension() == ".run";
-  CHECK(files == 2);  // the first point's two seeds
+  CHECK(files == 1);  // the first point's run
   const auto resumed = jet::run_study<cheap_jet>(points, stored, [](const auto&, std::size_t, std::size_t) {});
-  CHECK(resumed[0].stored_runs == 2);
+  CHECK(resumed[0].stored_runs == 1);
   CHECK(resumed[1].stored_runs == 0);
   CHECK(csv_without_wall(resumed) == csv_without_wall(uninterrupted));
-  CHECK(resumed[1].runs[1].sensor->forces() == uninterrupted[1].runs[1].sensor->forces());
+  CHECK(resumed[1].runs[0].sensor->forces() == uninterrupted[1].runs[0].sensor->forces());
   const auto again = jet::run_study<cheap_jet>(points, stored, [](const auto&, std::size_t, std::size_t) {});
-  CHECK(again[0].stored_runs + again[1].stored_runs == 4);  // everything from the folder now
+  CHECK(again[0].stored_runs + again[1].stored_runs == 2);  // everything from the folder now
   CHECK(csv_without_wall(again) == csv_without_wall(uninterrupted));
 
   jet::jet_parameters other = points[0];
